@@ -1,0 +1,32 @@
+#include "driver/level_frame.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace phosphor {
+
+std::optional<Rect> damage(const LevelFrame& previous, const LevelFrame& current) {
+  if (previous.width() != current.width() || previous.height() != current.height() ||
+      previous.channels() != current.channels()) {
+    return Rect{0, 0, current.width(), current.height()};
+  }
+  int x0 = current.width(), x1 = -1, y0 = current.height(), y1 = -1;
+  const int w = current.width();
+  for (int y = 0; y < current.height(); ++y) {
+    const uint8_t* a = previous.row(y);
+    const uint8_t* b = current.row(y);
+    if (std::memcmp(a, b, w) == 0) continue;
+    y0 = std::min(y0, y);
+    y1 = y;
+    int l = 0;
+    while (a[l] == b[l]) ++l;
+    int r = w - 1;
+    while (a[r] == b[r]) --r;
+    x0 = std::min(x0, l);
+    x1 = std::max(x1, r);
+  }
+  if (y1 < 0) return std::nullopt;
+  return Rect{x0, y0, x1 - x0 + 1, y1 - y0 + 1};
+}
+
+}  // namespace phosphor

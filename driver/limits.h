@@ -1,0 +1,17 @@
+// Documented bounds checked before any allocation that an input controls.
+#pragma once
+
+#include <string>
+
+namespace phosphor {
+
+inline constexpr int kMaxFrameWidth = 16384;
+inline constexpr int kMaxFrameHeight = 16384;
+inline constexpr int kMaxChannels = 4;
+inline constexpr int kMinLevels = 2;
+inline constexpr int kMaxLevels = 256;
+
+// Throws Error(kLimit) naming `what` if the size is outside 1..max.
+void check_frame_size(int width, int height, int channels, const std::string& what);
+
+}  // namespace phosphor

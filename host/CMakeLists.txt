@@ -1,0 +1,3 @@
+add_subdirectory(shade)
+add_subdirectory(quantize)
+add_subdirectory(metrics)

@@ -1,0 +1,4 @@
+add_library(phosphor_io image_io.cpp)
+add_library(phosphor::io ALIAS phosphor_io)
+target_link_libraries(phosphor_io PUBLIC phosphor::driver PRIVATE PNG::PNG)
+phosphor_target_defaults(phosphor_io)

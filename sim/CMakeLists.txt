@@ -1,0 +1,7 @@
+add_library(phosphor_sim
+  display_model.cpp
+  screen.cpp
+)
+add_library(phosphor::sim ALIAS phosphor_sim)
+target_link_libraries(phosphor_sim PUBLIC phosphor::driver phosphor::io)
+phosphor_target_defaults(phosphor_sim)

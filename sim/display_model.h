@@ -1,0 +1,31 @@
+// The simulated display: what light each stored framebuffer value emits.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "driver/display_spec.h"
+#include "driver/frame.h"
+
+namespace phosphor::sim {
+
+class DisplayModel {
+ public:
+  explicit DisplayModel(DisplaySpec spec);
+
+  const DisplaySpec& spec() const { return spec_; }
+
+  // Loads raw framebuffer bytes as a device would receive them (layout and storage
+  // mode of the spec); throws Error(kInvalidInput) for bytes no level encodes.
+  void load_framebuffer(const std::vector<uint8_t>& bytes);
+  const std::vector<uint8_t>& framebuffer() const { return framebuffer_; }
+
+  // Emitted luminance per pixel relative to the peak (linear, 0..1).
+  Frame<float> relative_luminance() const;
+
+ private:
+  DisplaySpec spec_;
+  std::vector<uint8_t> framebuffer_;
+};
+
+}  // namespace phosphor::sim

@@ -1,0 +1,60 @@
+#include "sim/screen.h"
+
+#include <array>
+
+#include "driver/error.h"
+#include "io/srgb.h"
+
+namespace phosphor::sim {
+
+namespace {
+// Linear-light RGB of each theme's fully lit pixel, and of its unlit background.
+struct Theme {
+  const char* name;
+  std::array<double, 3> lit;
+  std::array<double, 3> dark;
+};
+constexpr std::array<Theme, 3> kThemes{{
+    {"white", {1.0, 1.0, 1.0}, {0.0, 0.0, 0.0}},
+    {"green", {0.12, 1.0, 0.18}, {0.0, 0.004, 0.0}},   // P1 phosphor
+    {"amber", {1.0, 0.55, 0.05}, {0.004, 0.002, 0.0}},  // P3 phosphor
+}};
+}  // namespace
+
+const char* screen_themes() { return "white, green, amber"; }
+
+Frame<uint8_t> render_screen(const Frame<float>& lum, const ScreenOptions& o) {
+  const Theme* theme = nullptr;
+  for (const Theme& t : kThemes) {
+    if (o.theme == t.name) theme = &t;
+  }
+  if (!theme) {
+    throw Error(ErrorCode::kInvalidInput,
+                "unknown screen theme '" + o.theme + "'; known themes: " + screen_themes());
+  }
+  if (o.scale < 1 || o.gap < 0 || o.gap >= o.scale) {
+    throw Error(ErrorCode::kInvalidInput, "screen scale must be >= 1 and gap in 0..scale-1");
+  }
+  Frame<uint8_t> out(lum.width() * o.scale, lum.height() * o.scale, 3);
+  for (int y = 0; y < lum.height(); ++y) {
+    for (int x = 0; x < lum.width(); ++x) {
+      const double l = lum.at(x, y);
+      std::array<uint8_t, 3> rgb, gap_rgb;
+      for (int c = 0; c < 3; ++c) {
+        rgb[c] = linear_to_srgb8(theme->dark[c] + l * (theme->lit[c] - theme->dark[c]));
+        gap_rgb[c] = linear_to_srgb8(theme->dark[c]);
+      }
+      for (int sy = 0; sy < o.scale; ++sy) {
+        for (int sx = 0; sx < o.scale; ++sx) {
+          const bool in_gap = sx >= o.scale - o.gap || sy >= o.scale - o.gap;
+          for (int c = 0; c < 3; ++c) {
+            out.at(x * o.scale + sx, y * o.scale + sy, c) = in_gap ? gap_rgb[c] : rgb[c];
+          }
+        }
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace phosphor::sim

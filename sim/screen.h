@@ -1,0 +1,23 @@
+// The emulated screen: a display's emitted light drawn as an sRGB picture for a person
+// (screen.png).
+#pragma once
+
+#include <string>
+
+#include "driver/frame.h"
+
+namespace phosphor::sim {
+
+struct ScreenOptions {
+  int scale = 1;               // device pixel → scale×scale picture pixels (nearest neighbour)
+  int gap = 0;                 // dark picture pixels between device pixels (needs scale > gap)
+  std::string theme = "white";  // phosphor colour: white, green, amber
+};
+
+// Known theme names for errors and `--help`.
+const char* screen_themes();
+
+// Relative luminance (linear, 0..1) → 8-bit sRGB RGB picture.
+Frame<uint8_t> render_screen(const Frame<float>& relative_luminance, const ScreenOptions& options);
+
+}  // namespace phosphor::sim

@@ -1,0 +1,3 @@
+phosphor_test(driver_test
+  SOURCES level_table_test.cpp encode_test.cpp level_frame_test.cpp
+  LIBS phosphor::driver)

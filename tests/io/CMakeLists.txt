@@ -1,0 +1,1 @@
+phosphor_test(io_test SOURCES image_io_test.cpp LIBS phosphor::io)

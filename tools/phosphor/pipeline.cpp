@@ -1,0 +1,205 @@
+#include "tools/phosphor/pipeline.h"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "driver/encode.h"
+#include "driver/error.h"
+#include "io/image_io.h"
+#include "host/shade/renderer.h"
+#include "sim/display_model.h"
+
+namespace phosphor::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+class StageTimer {
+ public:
+  StageTimer(std::vector<StageRecord>& log, std::string name)
+      : log_(log), name_(std::move(name)), start_(std::chrono::steady_clock::now()) {}
+  void done(std::string note = {}) {
+    const auto end = std::chrono::steady_clock::now();
+    log_.push_back({name_, true, std::chrono::duration<double, std::milli>(end - start_).count(),
+                    std::move(note)});
+  }
+
+ private:
+  std::vector<StageRecord>& log_;
+  std::string name_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+void skipped(std::vector<StageRecord>& log, std::string name, std::string why) {
+  log.push_back({std::move(name), false, 0.0, std::move(why)});
+}
+
+void prepare_out_dir(const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) {
+    throw Error(ErrorCode::kIo, "--out " + dir + ": cannot create the output folder (" +
+                                    (ec ? ec.message() : "not a folder") +
+                                    "); choose a writable folder with --out DIR");
+  }
+  // Probe before any work so a read-only folder fails fast, losing nothing.
+  const fs::path probe = fs::path(dir) / ".phosphor-write-test";
+  {
+    std::ofstream f(probe);
+    if (!f) {
+      throw Error(ErrorCode::kIo, "--out " + dir +
+                                      ": the folder is not writable; choose a writable folder with --out DIR");
+    }
+  }
+  fs::remove(probe, ec);
+}
+
+nlohmann::json figure_json(const metrics::Figure& f) {
+  nlohmann::json j;
+  j["name"] = f.name;
+  if (std::isfinite(f.value)) j["value"] = f.value;
+  else j["value"] = f.value > 0 ? "inf" : "-inf";
+  j["viewing_condition"] = f.viewing_condition;
+  return j;
+}
+
+void write_report(const std::string& path, const PipelineInput& in, const PipelineOptions& o,
+                  const PipelineResult& r) {
+  nlohmann::json j;
+  const DisplaySpec& d = o.display;
+  j["display"] = {{"name", d.name},
+                  {"width", d.width},
+                  {"height", d.height},
+                  {"levels", d.level_count()},
+                  {"storage", to_string(d.storage)},
+                  {"spacing", to_string(d.levels.spacing())},
+                  {"bits_per_pixel", d.layout.bits_per_pixel},
+                  {"bit_order", to_string(d.layout.bit_order)},
+                  {"memory_order", to_string(d.layout.order)},
+                  {"level_intensity", d.levels.intensities()}};
+  j["method"] = o.method;
+  j["seed"] = o.quantize.seed;
+  j["source"] = in.source_name;
+  j["input"] = {{"pixels_below_min_intensity", r.input_stats.below_min},
+                {"pixels_above_max_intensity", r.input_stats.above_max},
+                {"out_of_range_policy", "saturated to [I_0, I_{L-1}] and counted"}};
+  for (const auto& s : r.stages) {
+    j["stages"].push_back({{"name", s.name},
+                           {"status", s.ran ? "run" : "skipped"},
+                           {"milliseconds", s.milliseconds},
+                           {"note", s.note}});
+  }
+  j["errors"] = nlohmann::json::array();
+  for (const auto& f : r.figures) j["errors"].push_back(figure_json(f));
+  std::ofstream out(path);
+  out << j.dump(2) << "\n";
+  if (!out) throw Error(ErrorCode::kIo, path + ": write failed");
+}
+
+}  // namespace
+
+Frame<float> fit_to_display(const Frame<float>& image, int width, int height) {
+  if (image.width() == width && image.height() == height) return image;
+  // Box filter over each output pixel's footprint in linear light: keeps the mean tone.
+  Frame<float> out(width, height, image.channels());
+  const double sx = static_cast<double>(image.width()) / width;
+  const double sy = static_cast<double>(image.height()) / height;
+  for (int y = 0; y < height; ++y) {
+    const int y0 = static_cast<int>(std::floor(y * sy));
+    const int y1 = std::max(y0 + 1, static_cast<int>(std::floor((y + 1) * sy)));
+    for (int x = 0; x < width; ++x) {
+      const int x0 = static_cast<int>(std::floor(x * sx));
+      const int x1 = std::max(x0 + 1, static_cast<int>(std::floor((x + 1) * sx)));
+      for (int c = 0; c < image.channels(); ++c) {
+        double acc = 0;
+        for (int v = y0; v < y1; ++v) {
+          for (int u = x0; u < x1; ++u) acc += image.at(u, v, c);
+        }
+        out.at(x, y, c) = static_cast<float>(acc / ((y1 - y0) * (x1 - x0)));
+      }
+    }
+  }
+  return out;
+}
+
+PipelineResult run_pipeline(const PipelineInput& in, const PipelineOptions& o) {
+  validate(o.display);
+  const quantize::Method& method = quantize::find_method(o.method);
+  prepare_out_dir(o.out_dir);
+  const DisplaySpec& d = o.display;
+  PipelineResult r;
+
+  Frame<float> linear;
+  if (in.scene) {
+    StageTimer t(r.stages, "shade");
+    linear = shade::render(*in.scene, d.width, d.height);
+    t.done("z-buffer raster, ambient + diffuse + specular");
+    skipped(r.stages, "load", "input is a scene");
+  } else {
+    skipped(r.stages, "shade", "input is an image");
+    StageTimer t(r.stages, "load");
+    const Frame<float> image = load_linear_image(in.image_path, in.linear_image, true);
+    linear = fit_to_display(image, d.width, d.height);
+    t.done(image.width() == d.width && image.height() == d.height ? "decoded to linear light"
+                                                                   : "decoded and fitted to display size");
+  }
+
+  LevelFrame levels;
+  {
+    StageTimer t(r.stages, "quantize");
+    r.input_stats = quantize::check_input(linear, d.levels);
+    levels = method.run(linear, d.levels, o.quantize);
+    t.done(o.method);
+  }
+  std::vector<uint8_t> framebuffer;
+  {
+    StageTimer t(r.stages, "encode");
+    framebuffer = encode(d, levels);
+    t.done(std::to_string(framebuffer.size()) + " bytes, " + to_string(d.storage) + ", " +
+           std::to_string(d.layout.bits_per_pixel) + " bpp");
+  }
+  Frame<float> luminance;
+  {
+    StageTimer t(r.stages, "display");
+    sim::DisplayModel model(d);
+    model.load_framebuffer(framebuffer);
+    luminance = model.relative_luminance();
+    t.done("simulated " + d.name);
+  }
+  {
+    StageTimer t(r.stages, "metrics");
+    r.figures.push_back(metrics::tone_bias(linear, luminance, d.levels));
+    r.figures.push_back(metrics::gaussian_psnr(linear, luminance, d.levels, 1.0));
+    t.done();
+  }
+  {
+    StageTimer t(r.stages, "write");
+    const fs::path dir(o.out_dir);
+    auto file = [&](const char* name) {
+      r.files.push_back((dir / name).string());
+      return r.files.back();
+    };
+    if (in.scene) write_pfm(file("intensity.pfm"), linear);
+    write_pgm(file("levels.pgm"), levels, d.level_count() - 1);
+    {
+      const std::string p = file("framebuffer.bin");
+      std::ofstream fb(p, std::ios::binary);
+      fb.write(reinterpret_cast<const char*>(framebuffer.data()),
+               static_cast<std::streamsize>(framebuffer.size()));
+      if (!fb) throw Error(ErrorCode::kIo, p + ": write failed");
+    }
+    sim::ScreenOptions screen = o.screen;
+    if (screen.theme.empty()) screen.theme = d.theme;
+    write_png(file("screen.png"), sim::render_screen(luminance, screen));
+    t.done();
+  }
+  write_report((fs::path(o.out_dir) / "report.json").string(), in, o, r);
+  r.files.push_back((fs::path(o.out_dir) / "report.json").string());
+  return r;
+}
+
+}  // namespace phosphor::cli

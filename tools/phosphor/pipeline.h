@@ -1,0 +1,52 @@
+// The frame's journey for one CLI run: shade (or load), quantize, encode, display, write;
+// each stage timed, or recorded as skipped with the reason.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "driver/display_spec.h"
+#include "driver/frame.h"
+#include "host/metrics/error_metrics.h"
+#include "host/quantize/quantizer.h"
+#include "host/shade/scene.h"
+#include "sim/screen.h"
+
+namespace phosphor::cli {
+
+struct StageRecord {
+  std::string name;
+  bool ran = false;
+  double milliseconds = 0.0;
+  std::string note;  // why skipped, or what it did
+};
+
+struct PipelineInput {
+  std::optional<shade::Scene> scene;  // shade this, or
+  std::string image_path;             // load this image
+  bool linear_image = false;
+  std::string source_name;            // for the report
+};
+
+struct PipelineOptions {
+  DisplaySpec display;
+  std::string method = "ordered2";
+  quantize::Options quantize;
+  sim::ScreenOptions screen;
+  std::string out_dir = "out";
+};
+
+struct PipelineResult {
+  std::vector<StageRecord> stages;
+  std::vector<metrics::Figure> figures;
+  quantize::InputStats input_stats;
+  std::vector<std::string> files;
+};
+
+PipelineResult run_pipeline(const PipelineInput& input, const PipelineOptions& options);
+
+// Fits an image to the display size by area-averaging / nearest sampling in linear light.
+Frame<float> fit_to_display(const Frame<float>& image, int width, int height);
+
+}  // namespace phosphor::cli
