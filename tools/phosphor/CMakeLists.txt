@@ -4,6 +4,9 @@ target_link_libraries(phosphor_cli PUBLIC phosphor::driver phosphor::io phosphor
   phosphor::quantize phosphor::metrics PRIVATE nlohmann_json::nlohmann_json)
 phosphor_target_defaults(phosphor_cli)
 
-add_executable(phosphor main.cpp)
+# Commands register themselves through static objects, so they are compiled straight into
+# the executable (a static library would drop them). A new command is a new file here.
+file(GLOB PHOSPHOR_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
+add_executable(phosphor main.cpp command.cpp ${PHOSPHOR_COMMAND_SOURCES})
 target_link_libraries(phosphor PRIVATE phosphor::cli CLI11::CLI11)
 phosphor_target_defaults(phosphor)

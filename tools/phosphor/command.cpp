@@ -1,0 +1,80 @@
+#include "tools/phosphor/command.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <vector>
+
+#include "driver/presets.h"
+
+namespace phosphor::cli {
+
+namespace {
+std::vector<std::pair<int, CommandSetup>>& registry() {
+  static std::vector<std::pair<int, CommandSetup>> commands;
+  return commands;
+}
+}  // namespace
+
+CommandRegistrar::CommandRegistrar(int order, CommandSetup setup) {
+  registry().emplace_back(order, std::move(setup));
+}
+
+void setup_commands(CLI::App& app, int& exit_code) {
+  auto& commands = registry();
+  std::stable_sort(commands.begin(), commands.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (auto& [order, setup] : commands) setup(app, exit_code);
+}
+
+void add_common_flags(CLI::App* cmd, CommonFlags& f) {
+  if (f.display.empty()) f.display = kDefaultDisplay;
+  cmd->add_option("--display,-d", f.display, "display preset (see 'phosphor list displays')")
+      ->capture_default_str();
+  cmd->add_option("--method,-m", f.method, "quantizer method (see 'phosphor list methods')")
+      ->capture_default_str();
+  cmd->add_option("--out,-o", f.out, "output folder")->capture_default_str();
+  cmd->add_option("--seed", f.seed, "seed for methods with random choices")->capture_default_str();
+  cmd->add_option("--scale", f.scale, "screen.png pixels per device pixel")
+      ->check(CLI::Range(1, 16))
+      ->capture_default_str();
+  cmd->add_option("--gap", f.gap, "dark pixels between device pixels in screen.png")
+      ->check(CLI::Range(0, 15))
+      ->capture_default_str();
+  cmd->add_option("--theme", f.theme, "screen colour: white, green, amber (default: the display's)");
+}
+
+PipelineOptions pipeline_options(const CommonFlags& f) {
+  PipelineOptions o;
+  o.display = find_display_preset(f.display);
+  o.method = f.method;
+  o.quantize.seed = f.seed;
+  o.out_dir = f.out;
+  o.screen.scale = f.scale;
+  o.screen.gap = f.gap;
+  o.screen.theme = f.theme;
+  return o;
+}
+
+void print_stages(const PipelineResult& r) {
+  std::printf("%-10s %10s  %s\n", "stage", "ms", "note");
+  double total = 0;
+  for (const auto& s : r.stages) {
+    if (s.ran) {
+      std::printf("%-10s %10.2f  %s\n", s.name.c_str(), s.milliseconds, s.note.c_str());
+      total += s.milliseconds;
+    } else {
+      std::printf("%-10s %10s  %s\n", s.name.c_str(), "skipped", s.note.c_str());
+    }
+  }
+  std::printf("%-10s %10.2f\n", "total", total);
+  for (const auto& f : r.figures) {
+    std::printf("%s = %.6g  [%s]\n", f.name.c_str(), f.value, f.viewing_condition.c_str());
+  }
+  if (r.input_stats.above_max || r.input_stats.below_min) {
+    std::printf("note: %zu pixels above the brightest level and %zu below the darkest were saturated\n",
+                r.input_stats.above_max, r.input_stats.below_min);
+  }
+  for (const auto& f : r.files) std::printf("wrote %s\n", f.c_str());
+}
+
+}  // namespace phosphor::cli
