@@ -1,0 +1,160 @@
+#include "tools/phosphor/report_runner.h"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "driver/presets.h"
+#include "host/shade/scene.h"
+#include "tools/phosphor/report_files.h"
+
+namespace phosphor::cli::report {
+namespace {
+
+Row row(const std::string& method, double psnr, double ms) {
+  Row r;
+  r.variant = {"quantize", method, {}};
+  r.levels = 2;
+  r.figures = {{"gaussian_psnr_db", psnr, "gaussian blur sigma=1.00 px, linear light, peak 1"},
+               {"tone_bias", 0.01, "none: whole-image mean of linear intensity"}};
+  r.timing = summarize({ms, ms * 1.1, ms * 0.9});
+  return r;
+}
+
+TEST(ReportSummary, MedianSpreadAndMad) {
+  const Timing t = summarize({5.0, 1.0, 3.0, 100.0});
+  EXPECT_DOUBLE_EQ(t.median_ms, 4.0);
+  EXPECT_DOUBLE_EQ(t.min_ms, 1.0);
+  EXPECT_DOUBLE_EQ(t.max_ms, 100.0);
+  // deviations 1, 3, 1, 96 → median 2: one slow run does not dominate the spread.
+  EXPECT_DOUBLE_EQ(t.mad_ms, 2.0);
+}
+
+TEST(ReportPareto, MarksOnlyPointsNothingBeatsOnBothAxes) {
+  std::vector<Row> rows = {row("fast-poor", 20, 1), row("slow-good", 30, 10),
+                           row("dominated", 19, 5), row("middle", 25, 4), row("equal-slower", 25, 6)};
+  mark_pareto(rows, "gaussian_psnr_db", true);
+  EXPECT_TRUE(rows[0].pareto);
+  EXPECT_TRUE(rows[1].pareto);
+  EXPECT_FALSE(rows[2].pareto);
+  EXPECT_TRUE(rows[3].pareto);
+  EXPECT_FALSE(rows[4].pareto);  // same error as "middle" but slower
+}
+
+TEST(ReportPareto, LowerIsBetterFigures) {
+  std::vector<Row> rows = {row("a", 1, 1), row("b", 2, 2)};
+  mark_pareto(rows, "gaussian_psnr_db", false);  // pretend the figure is an error: lower wins
+  EXPECT_TRUE(rows[0].pareto);
+  EXPECT_FALSE(rows[1].pareto);
+}
+
+ReportResult sample_result() {
+  ReportResult r;
+  r.source = "test \"chart\", v1";
+  r.display = find_display_preset(kDefaultDisplay);
+  r.width = 64;
+  r.height = 48;
+  r.repeats = 3;
+  r.primary_figure = "gaussian_psnr_db";
+  r.rows = {row("fast-poor", 20, 1), row("slow-good", 30, 10), row("dominated", 19, 5)};
+  r.rows[1].variant.settings = {{"passes", "4"}};
+  r.skipped = {{"shading", "input is an image"}};
+  mark_pareto(r.rows, r.primary_figure, true);
+  return r;
+}
+
+TEST(ReportFiles, CsvHasOneLinePerPointAndEveryFigureWithItsCondition) {
+  const std::string csv = to_csv(sample_result());
+  std::vector<std::string> lines;
+  size_t start = 0;
+  for (size_t nl; (nl = csv.find('\n', start)) != std::string::npos; start = nl + 1) {
+    lines.push_back(csv.substr(start, nl - start));
+  }
+  ASSERT_EQ(lines.size(), 4u);
+  EXPECT_NE(lines[0].find("gaussian_psnr_db,gaussian_psnr_db_viewing_condition"), std::string::npos);
+  EXPECT_NE(lines[0].find("time_median_ms"), std::string::npos);
+  EXPECT_NE(lines[0].find("mpx_per_s,threads,pareto"), std::string::npos);
+  // The viewing condition holds a comma, so it is quoted.
+  EXPECT_NE(lines[1].find("\"gaussian blur sigma=1.00 px, linear light, peak 1\""), std::string::npos);
+  EXPECT_NE(lines[2].find("passes=4"), std::string::npos);
+  EXPECT_EQ(lines[3].substr(lines[3].size() - 2), "no");
+}
+
+TEST(ReportFiles, JsonSaysWhatWasSkippedAndKeepsEveryRun) {
+  const auto j = nlohmann::json::parse(to_json(sample_result()));
+  EXPECT_EQ(j["display"]["levels"], 2);
+  EXPECT_EQ(j["display"]["level_intensity"].size(), 2u);
+  ASSERT_EQ(j["rows"].size(), 3u);
+  EXPECT_EQ(j["rows"][1]["parameters"]["passes"], "4");
+  EXPECT_EQ(j["rows"][0]["time_ms"]["runs"].size(), 3u);
+  EXPECT_EQ(j["rows"][0]["errors"][0]["viewing_condition"],
+            "gaussian blur sigma=1.00 px, linear light, peak 1");
+  EXPECT_TRUE(j["rows"][0]["pareto"].get<bool>());
+  EXPECT_FALSE(j["rows"][2]["pareto"].get<bool>());
+  EXPECT_EQ(j["skipped"][0]["what"], "shading");
+}
+
+TEST(ReportFiles, SvgDrawsEveryPointLabelsItAndMarksTheFront) {
+  const std::string svg = to_svg(sample_result());
+  auto count = [&](const std::string& what) {
+    size_t n = 0;
+    for (size_t p = svg.find(what); p != std::string::npos; p = svg.find(what, p + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(svg.rfind("<svg", 0), 0u);
+  EXPECT_NE(svg.find("</svg>"), std::string::npos);
+  EXPECT_EQ(count("<circle"), 3u + 2u);  // three points and two legend markers
+  EXPECT_EQ(count("<polyline"), 1u);     // the front
+  for (const char* label : {">fast-poor<", ">slow-good passes=4<", ">dominated<"}) {
+    EXPECT_NE(svg.find(label), std::string::npos) << label;
+  }
+  EXPECT_NE(svg.find("test &quot;chart&quot;, v1"), std::string::npos);  // escaped source name
+  EXPECT_NE(svg.find("log scale"), std::string::npos);
+  EXPECT_NE(svg.find("viewing condition"), std::string::npos);
+}
+
+TEST(ReportRun, MeasuresEveryRegisteredMethodOnTheDemoScene) {
+  PipelineInput in;
+  in.scene = shade::default_scene();
+  in.source_name = "demo";
+  ReportOptions o;
+  o.display = find_display_preset(kDefaultDisplay);
+  o.display.width = 64;  // small frame: this checks the bookkeeping, not the speed
+  o.display.height = 48;
+  o.repeats = 2;
+  o.progress = false;
+  const ReportResult r = run_report(in, o);
+  ASSERT_EQ(r.rows.size(), quantize::methods().size());
+  size_t on_front = 0;
+  for (const Row& row : r.rows) {
+    EXPECT_EQ(row.timing.milliseconds.size(), 2u);
+    EXPECT_GT(row.timing.median_ms, 0.0);
+    EXPECT_EQ(row.figures.size(), quantizer_metrics().size());
+    on_front += row.pareto;
+  }
+  EXPECT_GE(on_front, 1u);
+  EXPECT_EQ(r.preparation.front().name, "shade");
+}
+
+TEST(ReportRun, UnknownMethodOrFigureIsAClearError) {
+  PipelineInput in;
+  in.scene = shade::default_scene();
+  ReportOptions o;
+  o.display = find_display_preset(kDefaultDisplay);
+  o.progress = false;
+  o.only_methods = {"no-such-method"};
+  EXPECT_THROW(run_report(in, o), Error);
+  o.only_methods = {};
+  o.primary = "no-such-figure";
+  o.display.width = 8;
+  o.display.height = 8;
+  try {
+    run_report(in, o);
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("gaussian_psnr_db"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace phosphor::cli::report
