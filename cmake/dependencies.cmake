@@ -10,5 +10,9 @@ pkg_check_modules(HIDAPI REQUIRED IMPORTED_TARGET hidapi-libusb)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
 if(PHOSPHOR_BUILD_TESTS)
   find_package(GTest REQUIRED)
-  pkg_check_modules(UMOCKDEV IMPORTED_TARGET umockdev-1.0)
+endif()
+if(PHOSPHOR_BUILD_TESTS OR PHOSPHOR_BUILD_BENCH)
+  # The umockdev bridge (sim/bridge) lets the real libusb/hidapi-libusb run against the
+  # simulated devices; tests and benchmarks need it, so it is REQUIRED there (no skipping).
+  pkg_check_modules(UMOCKDEV REQUIRED IMPORTED_TARGET umockdev-1.0)
 endif()
