@@ -10,3 +10,4 @@ add_library(phosphor_driver
 add_library(phosphor::driver ALIAS phosphor_driver)
 target_include_directories(phosphor_driver PUBLIC ${PROJECT_SOURCE_DIR})
 phosphor_target_defaults(phosphor_driver)
+add_subdirectory(hid)

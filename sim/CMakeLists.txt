@@ -8,3 +8,4 @@ target_link_libraries(phosphor_sim PUBLIC phosphor::driver phosphor::io)
 phosphor_target_defaults(phosphor_sim)
 
 add_subdirectory(bridge)
+add_subdirectory(hid)

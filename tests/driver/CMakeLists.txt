@@ -1,3 +1,4 @@
 phosphor_test(driver_test
   SOURCES level_table_test.cpp encode_test.cpp level_frame_test.cpp
   LIBS phosphor::driver)
+add_subdirectory(hid)

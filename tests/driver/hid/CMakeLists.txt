@@ -1,0 +1,3 @@
+phosphor_test(hid_protocol_test
+  SOURCES report_descriptor_test.cpp report_bits_test.cpp auxdisplay_layout_test.cpp blit_test.cpp
+  LIBS phosphor::hid_protocol)
