@@ -5,6 +5,8 @@ add_library(phosphor_driver
   level_frame.cpp
   display_spec.cpp
   presets.cpp
+  storage.cpp
+  layout.cpp
   encode.cpp
 )
 add_library(phosphor::driver ALIAS phosphor_driver)

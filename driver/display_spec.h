@@ -7,34 +7,54 @@
 #include <vector>
 
 #include "driver/level_table.h"
+#include "driver/storage.h"
 
 namespace phosphor {
 
 // The three ways the seed says intensity may be stored in the framebuffer.
 enum class StorageMode {
-  kIntensity,    // the intensity value I_k itself
-  kLevelNumber,  // the level number k (an index into a lookup table)
-  kGridVoltage,  // a value proportional to the control-grid voltage
+  kIntensity,    // the intensity value I_k itself (fixed point or float, see IntensityStorage)
+  kLevelNumber,  // the level number k (an index into a lookup table, like a pseudocolour map)
+  kGridVoltage,  // a DAC code proportional to the control-grid voltage (see GridVoltage)
 };
 
 std::string to_string(StorageMode mode);
 
+// For 1/2/4-bit pixels: which end of a byte holds the first pixel. For 16/32-bit pixels:
+// the byte order of each value (kMsbFirst = big-endian, kLsbFirst = little-endian). For
+// SSD1306 pages: kLsbFirst puts the top row of a page in bit 0 (the SSD1306 way).
 enum class BitOrder { kMsbFirst, kLsbFirst };
 
 enum class MemoryOrder {
-  kRowMajor,  // rows of packed pixels, each row `pitch_bytes` long
+  kRowMajor,       // rows of packed pixels, each row `pitch_bytes` long
+  kVerticalPages,  // SSD1306 GDDRAM: 8-row pages, one byte per column, bit = row in page
+  kLineAddressed,  // Sharp memory LCD: per line [line address 1..H][row data][dummy byte]
+  kTwoPlane,       // e-paper controller RAM: plane 0 = previous image, plane 1 = current
 };
 
 std::string to_string(BitOrder order);
 std::string to_string(MemoryOrder order);
 
 struct FramebufferLayout {
-  int bits_per_pixel = 1;  // 1, 2, 4 or 8
+  int bits_per_pixel = 1;  // 1, 2, 4 or 8 packed; 16 or 32 for wide stored values (row-major)
   BitOrder bit_order = BitOrder::kMsbFirst;
   MemoryOrder order = MemoryOrder::kRowMajor;
-  int pitch_bytes = 0;  // 0: the packed row length; otherwise >= it (the device chooses)
+  // 0: the packed length; otherwise >= it (the device chooses). Row-major and two-plane:
+  // bytes from one row to the next; vertical pages: bytes from one page to the next;
+  // line-addressed: row data bytes in each line record.
+  int pitch_bytes = 0;
 
   bool operator==(const FramebufferLayout&) const = default;
+};
+
+// The optional physical model of the emulated screen (sim/): off when zero.
+struct DisplayPhysics {
+  double spot_sigma = 0.0;      // Gaussian beam spot σ in pixel pitches (CRT); 0: square pixels
+  double persistence_ms = 0.0;  // phosphor decay constant τ; 0: no afterglow
+  double refresh_hz = 60.0;     // frames per second: Δt = 1/refresh_hz between frames
+  double ghosting = 0.0;        // e-paper: share of the previous image left after a refresh
+
+  bool operator==(const DisplayPhysics&) const = default;
 };
 
 struct DisplaySpec {
@@ -47,11 +67,18 @@ struct DisplaySpec {
   FramebufferLayout layout;
   double peak_luminance = 100.0;  // cd/m² of level L-1
   std::string theme = "white";    // emulated screen colour (sim/screen)
+  IntensityStorage intensity;     // used when storage == kIntensity
+  GridVoltage grid;               // used when storage == kGridVoltage
+  DisplayPhysics physics;
 
   int level_count() const { return levels.levels(); }
 };
 
 // Checks every field and throws Error(kInvalidInput) naming the field and the fix.
 void validate(const DisplaySpec& spec);
+
+// One line per aspect (levels, storage, layout, screen) with every parameter, for
+// `phosphor list displays` and the report.
+std::vector<std::string> describe_parameters(const DisplaySpec& spec);
 
 }  // namespace phosphor

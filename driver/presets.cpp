@@ -5,19 +5,87 @@
 namespace phosphor {
 
 namespace {
+
+DisplaySpec make(const char* name, const char* description, int w, int h, LevelTable levels,
+                 StorageMode storage, FramebufferLayout layout, const char* theme) {
+  DisplaySpec d;
+  d.name = name;
+  d.description = description;
+  d.width = w;
+  d.height = h;
+  d.levels = std::move(levels);
+  d.storage = storage;
+  d.layout = layout;
+  d.theme = theme;
+  return d;
+}
+
 std::vector<DisplaySpec> make_presets() {
   std::vector<DisplaySpec> presets;
 
-  DisplaySpec bilevel;
-  bilevel.name = "bilevel-640x480";
-  bilevel.description = "bilevel monitor, on/off pixels, white phosphor (the default)";
-  bilevel.width = 640;
-  bilevel.height = 480;
-  bilevel.levels = LevelTable::linear(2);
-  bilevel.storage = StorageMode::kLevelNumber;
-  bilevel.layout = FramebufferLayout{1, BitOrder::kMsbFirst, MemoryOrder::kRowMajor, 0};
-  bilevel.theme = "white";
-  presets.push_back(bilevel);
+  presets.push_back(make("bilevel-640x480",
+                         "bilevel monitor, on/off pixels, white phosphor (the default)", 640, 480,
+                         LevelTable::linear(2), StorageMode::kLevelNumber,
+                         {1, BitOrder::kMsbFirst, MemoryOrder::kRowMajor, 0}, "white"));
+
+  // SSD1306 OLED: GDDRAM of 8 pages x 128 columns, byte = x + (y/8)*128, bit y&7 (LSB top).
+  {
+    DisplaySpec d = make("ssd1306-128x64",
+                         "SSD1306 OLED panel, bilevel, vertical 8-row pages, LSB = top row", 128,
+                         64, LevelTable::linear(2), StorageMode::kLevelNumber,
+                         {1, BitOrder::kLsbFirst, MemoryOrder::kVerticalPages, 0}, "white");
+    d.peak_luminance = 150.0;
+    presets.push_back(d);
+  }
+
+  // Sharp LS027B7DH01 memory LCD: line-addressed writes, LSB first, 1 = white.
+  {
+    DisplaySpec d = make("sharp-400x240",
+                         "Sharp memory LCD (LS027B7DH01), bilevel reflective, line-addressed rows, "
+                         "LSB first, 1 = white",
+                         400, 240, LevelTable::linear(2), StorageMode::kLevelNumber,
+                         {1, BitOrder::kLsbFirst, MemoryOrder::kLineAddressed, 0}, "lcd");
+    presets.push_back(d);
+  }
+
+  // Four-grey e-paper: controller RAM holds the previous and the current image; a
+  // refresh drives each pixel from one to the other, leaving a little ghost.
+  {
+    DisplaySpec d = make("epd4-800x480",
+                         "four-level e-paper, 2 bpp, two RAM planes (previous, current)", 800, 480,
+                         LevelTable::linear(4), StorageMode::kLevelNumber,
+                         {2, BitOrder::kMsbFirst, MemoryOrder::kTwoPlane, 0}, "epaper");
+    d.physics.ghosting = 0.02;  // after a full refresh (PocketMage's e-ink model uses 0.02)
+    d.physics.refresh_hz = 1.0 / 0.45;
+    presets.push_back(d);
+  }
+
+  // 32-level CRT: log spacing I_0 = 0.02 (r = 1.1345), stored as 8-bit grid-voltage codes.
+  {
+    DisplaySpec d = make("crt32-640x480",
+                         "32-level CRT, logarithmic levels I_0 = 0.02, 8-bit grid-voltage DAC, "
+                         "gamma 2.5, cut-off 0.05, green P1 phosphor",
+                         640, 480, LevelTable::logarithmic(32, 0.02), StorageMode::kGridVoltage,
+                         {8, BitOrder::kMsbFirst, MemoryOrder::kRowMajor, 0}, "green");
+    d.grid = GridVoltage{2.5, 0.05, 8, 0.0};
+    d.physics.spot_sigma = 0.45;
+    d.physics.persistence_ms = 20.0;
+    presets.push_back(d);
+  }
+
+  // 256-level CRT: log spacing I_0 = 0.01 (r = 1.01822). Adjacent dark levels differ by
+  // about a thousandth of full-scale voltage, so an 8-bit DAC would merge them: 12 bits.
+  {
+    DisplaySpec d = make("crt256-1024x768",
+                         "256-level CRT, logarithmic levels I_0 = 0.01, gamma 2.5, 12-bit "
+                         "grid-voltage DAC in 16-bit little-endian words, white P4 phosphor",
+                         1024, 768, LevelTable::logarithmic(256, 0.01), StorageMode::kGridVoltage,
+                         {16, BitOrder::kLsbFirst, MemoryOrder::kRowMajor, 0}, "white");
+    d.grid = GridVoltage{2.5, 0.0, 12, 0.0};
+    d.physics.spot_sigma = 0.5;
+    d.physics.persistence_ms = 5.0;
+    presets.push_back(d);
+  }
 
   for (const auto& p : presets) validate(p);
   return presets;

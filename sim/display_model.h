@@ -6,6 +6,7 @@
 
 #include "driver/display_spec.h"
 #include "driver/frame.h"
+#include "driver/layout.h"
 
 namespace phosphor::sim {
 
@@ -20,8 +21,10 @@ class DisplayModel {
   void load_framebuffer(const std::vector<uint8_t>& bytes);
   const std::vector<uint8_t>& framebuffer() const { return framebuffer_; }
 
-  // Emitted luminance per pixel relative to the peak (linear, 0..1).
-  Frame<float> relative_luminance() const;
+  // Emitted (or, for reflective panels, reflected) light per pixel relative to the peak,
+  // linear, 0..1, through the storage mode's own transfer: a grid-voltage code emits
+  // a·(V − V_0)^γ at its DAC-rounded voltage, a fixed-point code its rounded fraction.
+  Frame<float> relative_luminance(Plane plane = Plane::kCurrent) const;
 
  private:
   DisplaySpec spec_;

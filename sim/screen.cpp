@@ -14,14 +14,18 @@ struct Theme {
   std::array<double, 3> lit;
   std::array<double, 3> dark;
 };
-constexpr std::array<Theme, 3> kThemes{{
+// Emissive themes are black where unlit; reflective ones (LCD, e-paper) show their
+// darkest state as ink and their brightest as the panel's white under room light.
+constexpr std::array<Theme, 5> kThemes{{
     {"white", {1.0, 1.0, 1.0}, {0.0, 0.0, 0.0}},
     {"green", {0.12, 1.0, 0.18}, {0.0, 0.004, 0.0}},   // P1 phosphor
     {"amber", {1.0, 0.55, 0.05}, {0.004, 0.002, 0.0}},  // P3 phosphor
+    {"lcd", {0.60, 0.62, 0.58}, {0.030, 0.032, 0.036}},     // reflective memory LCD
+    {"epaper", {0.70, 0.69, 0.64}, {0.022, 0.022, 0.026}},  // electrophoretic ink on paper
 }};
 }  // namespace
 
-const char* screen_themes() { return "white, green, amber"; }
+const char* screen_themes() { return "white, green, amber, lcd, epaper"; }
 
 Frame<uint8_t> render_screen(const Frame<float>& lum, const ScreenOptions& o) {
   const Theme* theme = nullptr;

@@ -40,7 +40,7 @@ void add_common_flags(CLI::App* cmd, CommonFlags& f) {
   cmd->add_option("--gap", f.gap, "dark pixels between device pixels in screen.png")
       ->check(CLI::Range(0, 15))
       ->capture_default_str();
-  cmd->add_option("--theme", f.theme, "screen colour: white, green, amber (default: the display's)");
+  cmd->add_option("--theme", f.theme, "screen colour: white, green, amber, lcd, epaper (default: the display's)");
 }
 
 PipelineOptions pipeline_options(const CommonFlags& f) {

@@ -13,9 +13,10 @@ PHOSPHOR_COMMAND(80, [](CLI::App& app, int& exit_code) {
   list->require_subcommand(1);
   list->add_subcommand("displays", "display presets and their parameters")->callback([&exit_code] {
     for (const auto& d : display_presets()) {
-      std::printf("%-18s %4dx%-4d %3d levels  %-11s %-12s %d bpp  %s\n", d.name.c_str(), d.width,
+      std::printf("%-18s %4dx%-4d %3d levels  %-11s %-12s %2d bpp  %s\n", d.name.c_str(), d.width,
                   d.height, d.level_count(), to_string(d.levels.spacing()).c_str(),
                   to_string(d.storage).c_str(), d.layout.bits_per_pixel, d.description.c_str());
+      for (const std::string& line : describe_parameters(d)) std::printf("    %s\n", line.c_str());
     }
     exit_code = 0;
   });
