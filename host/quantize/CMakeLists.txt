@@ -1,7 +1,17 @@
 add_library(phosphor_quantize
+  cells.cpp
+  error_diffusion.cpp
+  level_map.cpp
   ordered.cpp
   quantizer.cpp
+  random_dither.cpp
 )
 add_library(phosphor::quantize ALIAS phosphor_quantize)
-target_link_libraries(phosphor_quantize PUBLIC phosphor::driver)
+find_package(Threads REQUIRED)
+target_link_libraries(phosphor_quantize PUBLIC phosphor::driver PRIVATE Threads::Threads)
 phosphor_target_defaults(phosphor_quantize)
+# The quantizer's inner loops are where the time goes: let the compiler unroll and
+# vectorise them even in RelWithDebInfo (-O2) builds.
+if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
+  target_compile_options(phosphor_quantize PRIVATE -O3)
+endif()

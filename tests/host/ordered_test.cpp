@@ -62,6 +62,54 @@ TEST(Ordered, MultilevelDithersBetweenBracketingLevels) {
   EXPECT_EQ(twos, 8);
 }
 
+TEST(Ordered, BayerMatricesArePermutationsBuiltOnTheSeedMatrix) {
+  EXPECT_EQ(bayer_matrix(2).values, seed_matrix_2x2().values);
+  for (int n = 4; n <= 64; n *= 2) {
+    const DitherMatrix m = bayer_matrix(n);
+    ASSERT_EQ(m.n, n);
+    EXPECT_TRUE(is_permutation_matrix(m)) << n;
+    // Every 2×2 block's ranks, divided by (n/2)², follow the seed's D... and the coarse
+    // structure repeats it: the four lowest ranks sit n/2 apart in the seed's order.
+    const int h = n / 2;
+    for (int r = 0; r < 4; ++r) {
+      int found = 0;
+      for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < n; ++j) {
+          if (m(i, j) == r) {
+            EXPECT_EQ(seed_matrix_2x2()(i / h, j / h), r) << "n=" << n << " rank " << r;
+            ++found;
+          }
+        }
+      }
+      EXPECT_EQ(found, 1);
+    }
+  }
+  EXPECT_THROW(bayer_matrix(3), Error);
+  EXPECT_THROW(bayer_matrix(128), Error);
+}
+
+TEST(Ordered, ClusteredAndDispersedMatricesArePermutations) {
+  for (int n = 2; n <= 16; ++n) {
+    EXPECT_TRUE(is_permutation_matrix(clustered_dot_matrix(n))) << n;
+    EXPECT_TRUE(is_permutation_matrix(dispersed_matrix(n))) << n;
+  }
+}
+
+TEST(Ordered, FlatFieldOnCellLevelsKeepsItsMeanOnANonUniformTable) {
+  const LevelTable t = LevelTable::from_table({0.0, 0.05, 0.3, 1.0});
+  const DitherMatrix m = bayer_matrix(8);
+  for (int k = 0; k < 3; ++k) {
+    for (int q = 0; q <= 64; q += 7) {
+      const double v = t[k] + (t[k + 1] - t[k]) * q / 64.0;
+      const LevelFrame f = ordered_dither(Frame<float>(64, 64, 1, static_cast<float>(v)), t, m);
+      double mean = 0;
+      for (uint8_t s : f.samples()) mean += t[s];
+      mean /= f.samples().size();
+      EXPECT_NEAR(mean, v, 1e-6) << "k=" << k << " q=" << q;
+    }
+  }
+}
+
 TEST(Ordered, SaturatesOutOfRangeIntensities) {
   const LevelTable bilevel = LevelTable::linear(2);
   const LevelFrame bright = dither_flat(7.0f, bilevel);

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <vector>
 
+#include "driver/error.h"
+#include "driver/limits.h"
 #include "driver/presets.h"
 
 namespace phosphor::cli {
@@ -34,6 +36,9 @@ void add_common_flags(CLI::App* cmd, CommonFlags& f) {
       ->capture_default_str();
   cmd->add_option("--out,-o", f.out, "output folder")->capture_default_str();
   cmd->add_option("--seed", f.seed, "seed for methods with random choices")->capture_default_str();
+  cmd->add_option("--threads", f.threads, "threads for methods that use them (output is the same for any count)")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
   cmd->add_option("--scale", f.scale, "screen.png pixels per device pixel")
       ->check(CLI::Range(1, 16))
       ->capture_default_str();
@@ -48,11 +53,27 @@ PipelineOptions pipeline_options(const CommonFlags& f) {
   o.display = find_display_preset(f.display);
   o.method = f.method;
   o.quantize.seed = f.seed;
+  o.quantize.threads = f.threads;
   o.out_dir = f.out;
   o.screen.scale = f.scale;
   o.screen.gap = f.gap;
   o.screen.theme = f.theme;
   return o;
+}
+
+void apply_size_flag(const std::string& size, DisplaySpec& display) {
+  int w = 0, h = 0;
+  char x = 0, rest = 0;
+  if (std::sscanf(size.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || (x != 'x' && x != 'X') || w < 1 ||
+      h < 1 || w > kMaxFrameWidth || h > kMaxFrameHeight) {
+    throw Error(ErrorCode::kInvalidInput, "--size " + size + ": expected WxH with 1 <= W <= " +
+                                              std::to_string(kMaxFrameWidth) + " and 1 <= H <= " +
+                                              std::to_string(kMaxFrameHeight) + ", e.g. --size 512x512");
+  }
+  display.width = w;
+  display.height = h;
+  display.layout.pitch_bytes = 0;  // the preset's pitch was for its own width
+  validate(display);
 }
 
 void print_stages(const PipelineResult& r) {

@@ -27,6 +27,7 @@ struct CommonFlags {
   std::string method = "ordered2";
   std::string out = "out";
   uint64_t seed = 1;
+  int threads = 1;
   int scale = 1;
   int gap = 0;
   std::string theme;
@@ -34,6 +35,8 @@ struct CommonFlags {
 void add_common_flags(CLI::App* cmd, CommonFlags& flags);
 PipelineOptions pipeline_options(const CommonFlags& flags);
 void print_stages(const PipelineResult& result);
+// --size WxH: replaces the display's width and height (bounded, then validated).
+void apply_size_flag(const std::string& size, DisplaySpec& display);
 
 }  // namespace phosphor::cli
 

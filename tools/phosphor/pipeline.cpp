@@ -133,19 +133,26 @@ PipelineResult run_pipeline(const PipelineInput& in, const PipelineOptions& o) {
   const DisplaySpec& d = o.display;
   PipelineResult r;
 
+  // Resolution-expanding cells turn each scene pixel into n×n device pixels, so the scene
+  // is made at 1/n of the display's size and the result cropped to it.
+  const int n = method.expand;
+  const int scene_w = (d.width + n - 1) / n, scene_h = (d.height + n - 1) / n;
   Frame<float> linear;
   if (in.scene) {
     StageTimer t(r.stages, "shade");
-    linear = shade::render(*in.scene, d.width, d.height);
+    linear = shade::render(*in.scene, scene_w, scene_h);
     t.done("z-buffer raster, ambient + diffuse + specular");
     skipped(r.stages, "load", "input is a scene");
   } else {
     skipped(r.stages, "shade", "input is an image");
     StageTimer t(r.stages, "load");
     const Frame<float> image = load_linear_image(in.image_path, in.linear_image, true);
-    linear = fit_to_display(image, d.width, d.height);
-    t.done(image.width() == d.width && image.height() == d.height ? "decoded to linear light"
-                                                                   : "decoded and fitted to display size");
+    linear = fit_to_display(image, scene_w, scene_h);
+    t.done(image.width() == scene_w && image.height() == scene_h
+               ? "decoded to linear light"
+               : "decoded and fitted (box filter in linear light) from " + std::to_string(image.width()) + "x" +
+                     std::to_string(image.height()) + " to " + std::to_string(scene_w) + "x" +
+                     std::to_string(scene_h) + "; use --size WxH to quantize at the image's own size");
   }
 
   LevelFrame levels;
@@ -153,7 +160,11 @@ PipelineResult run_pipeline(const PipelineInput& in, const PipelineOptions& o) {
     StageTimer t(r.stages, "quantize");
     r.input_stats = quantize::check_input(linear, d.levels);
     levels = method.run(linear, d.levels, o.quantize);
-    t.done(o.method);
+    if (n > 1) {
+      levels = quantize::crop(levels, d.width, d.height);
+      linear = quantize::crop(quantize::expand_nearest(linear, n), d.width, d.height);
+    }
+    t.done(o.method + (n > 1 ? " (" + std::to_string(n) + "x" + std::to_string(n) + " device pixels per scene pixel)" : ""));
   }
   std::vector<uint8_t> framebuffer;
   {

@@ -22,7 +22,7 @@ PHOSPHOR_COMMAND(80, [](CLI::App& app, int& exit_code) {
   });
   list->add_subcommand("methods", "quantizer methods")->callback([&exit_code] {
     for (const auto& m : quantize::methods()) {
-      std::printf("%-14s %s\n", m.name.c_str(), m.description.c_str());
+      std::printf("%-24s %s\n", m.name.c_str(), m.description.c_str());
     }
     exit_code = 0;
   });
