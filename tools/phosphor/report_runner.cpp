@@ -244,12 +244,19 @@ ReportResult run_report(const PipelineInput& in, const ReportOptions& o) {
     row.variant = v;
     row.levels = d.level_count();
     row.threads = o.threads;
+    // Resolution-expanding cells (Method::expand = n) take the scene at 1/n of the size
+    // and are compared with it replicated back up, cropped to the display.
+    const int n = method.expand;
+    Frame<float> coarse;
+    if (n > 1) coarse = fit_to_display(linear, (linear.width() + n - 1) / n, (linear.height() + n - 1) / n);
+    const Frame<float>& input = n > 1 ? coarse : linear;
     std::vector<double> ms;
     LevelFrame first;
     bool identical = true;
     for (int i = 0; i < o.repeats; ++i) {
       const auto start = Clock::now();
-      LevelFrame levels = method.run(linear, d.levels, qo);
+      LevelFrame levels = method.run(input, d.levels, qo);
+      if (n > 1) levels = quantize::crop(levels, linear.width(), linear.height());
       ms.push_back(elapsed_ms(start));
       if (i == 0) first = std::move(levels);
       else identical = identical && levels == first;
@@ -273,7 +280,9 @@ ReportResult run_report(const PipelineInput& in, const ReportOptions& o) {
     row.megapixels_per_second =
         row.timing.median_ms > 0 ? megapixels / (row.timing.median_ms / 1e3) : 0.0;
     const Frame<float> displayed = metrics::displayed_intensity(first, d.levels);
-    for (const MetricDef& m : defs) row.figures.push_back(m.compute(linear, displayed, d.levels));
+    const Frame<float> reference =
+        n > 1 ? quantize::crop(quantize::expand_nearest(coarse, n), linear.width(), linear.height()) : linear;
+    for (const MetricDef& m : defs) row.figures.push_back(m.compute(reference, displayed, d.levels));
     row.note = o.repeats > 1 ? (identical ? "output identical across runs"
                                           : "output differs between runs with the same seed")
                              : "";
