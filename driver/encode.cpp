@@ -12,8 +12,7 @@ uint32_t stored_value(const DisplaySpec& spec, int level) {
     throw Error(ErrorCode::kInternal, "level " + std::to_string(level) + " outside display '" +
                                           spec.name + "' levels");
   }
-  if (spec.storage == StorageMode::kLevelNumber) return static_cast<uint32_t>(level);
-  return stored_values(spec)[level];
+  return stored_code(spec, level);
 }
 
 namespace {

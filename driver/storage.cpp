@@ -78,6 +78,10 @@ bool distinct_at(const DisplaySpec& spec, int bits) {
 
 }  // namespace
 
+uint32_t stored_code(const DisplaySpec& spec, int level) {
+  return code_for(spec, level, mode_bits(spec));
+}
+
 int stored_bits(const DisplaySpec& spec) {
   switch (spec.storage) {
     case StorageMode::kLevelNumber: {

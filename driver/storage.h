@@ -49,6 +49,9 @@ double intensity_for_voltage(const GridVoltage& grid, double voltage);
 
 // Bits one stored value needs under the spec's storage mode.
 int stored_bits(const DisplaySpec& spec);
+// The stored code of one level, computed directly (validate() has checked the codes are
+// distinct); cheap enough to call per pixel.
+uint32_t stored_code(const DisplaySpec& spec, int level);
 // The stored code of every level, index k; strictly increasing. Throws
 // Error(kInvalidInput) when two levels would share a code, naming the fix.
 std::vector<uint32_t> stored_values(const DisplaySpec& spec);

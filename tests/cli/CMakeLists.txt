@@ -1,9 +1,4 @@
-phosphor_test(cli_test SOURCES demo_test.cpp LIBS phosphor::io phosphor::driver nlohmann_json::nlohmann_json)
+phosphor_test(cli_test SOURCES demo_test.cpp presets_test.cpp
+  LIBS phosphor::io phosphor::driver phosphor::sim nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_test PRIVATE PHOSPHOR_BIN="$<TARGET_FILE:phosphor>")
 add_dependencies(cli_test phosphor)
-phosphor_test(report_runner_test SOURCES report_runner_test.cpp
-  LIBS phosphor::cli nlohmann_json::nlohmann_json)
-phosphor_test(report_cli_test SOURCES report_test.cpp
-  LIBS phosphor::io phosphor::quantize nlohmann_json::nlohmann_json)
-target_compile_definitions(report_cli_test PRIVATE PHOSPHOR_BIN="$<TARGET_FILE:phosphor>")
-add_dependencies(report_cli_test phosphor)

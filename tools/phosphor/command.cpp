@@ -7,6 +7,7 @@
 #include "driver/error.h"
 #include "driver/limits.h"
 #include "driver/presets.h"
+#include "io/display_spec_json.h"
 
 namespace phosphor::cli {
 
@@ -30,7 +31,7 @@ void setup_commands(CLI::App& app, int& exit_code) {
 
 void add_common_flags(CLI::App* cmd, CommonFlags& f) {
   if (f.display.empty()) f.display = kDefaultDisplay;
-  cmd->add_option("--display,-d", f.display, "display preset (see 'phosphor list displays')")
+  cmd->add_option("--display,-d", f.display, "display preset (see 'phosphor list displays') or a display spec .json file (docs/display-model.md)")
       ->capture_default_str();
   cmd->add_option("--method,-m", f.method, "quantizer method (see 'phosphor list methods')")
       ->capture_default_str();
@@ -50,7 +51,7 @@ void add_common_flags(CLI::App* cmd, CommonFlags& f) {
 
 PipelineOptions pipeline_options(const CommonFlags& f) {
   PipelineOptions o;
-  o.display = find_display_preset(f.display);
+  o.display = resolve_display(f.display);
   o.method = f.method;
   o.quantize.seed = f.seed;
   o.quantize.threads = f.threads;

@@ -8,6 +8,7 @@
 
 #include "driver/encode.h"
 #include "driver/error.h"
+#include "io/display_spec_json.h"
 #include "io/image_io.h"
 #include "host/shade/renderer.h"
 #include "sim/display_model.h"
@@ -80,7 +81,8 @@ void write_report(const std::string& path, const PipelineInput& in, const Pipeli
                   {"bits_per_pixel", d.layout.bits_per_pixel},
                   {"bit_order", to_string(d.layout.bit_order)},
                   {"memory_order", to_string(d.layout.order)},
-                  {"level_intensity", d.levels.intensities()}};
+                  {"level_intensity", d.levels.intensities()},
+                  {"spec", display_spec_to_json(d)}};
   j["method"] = o.method;
   j["seed"] = o.quantize.seed;
   j["source"] = in.source_name;

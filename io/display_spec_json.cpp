@@ -1,0 +1,253 @@
+#include "io/display_spec_json.h"
+
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "driver/error.h"
+#include "driver/presets.h"
+
+namespace phosphor {
+
+namespace {
+using nlohmann::json;
+
+constexpr size_t kMaxSpecBytes = 1 << 20;
+
+struct Reader {
+  std::string source;
+
+  [[noreturn]] void bad(const std::string& path, const std::string& what) const {
+    throw Error(ErrorCode::kInvalidInput, source + ": " + path + ": " + what);
+  }
+
+  void check_keys(const json& j, const std::string& path, std::initializer_list<const char*> keys) const {
+    if (!j.is_object()) bad(path, std::string("expected an object, got ") + j.type_name());
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      bool known = false;
+      for (const char* k : keys) known = known || it.key() == k;
+      if (!known) {
+        std::string list;
+        for (const char* k : keys) list += (list.empty() ? "" : ", ") + std::string(k);
+        bad(path + "." + it.key(), "unknown key; known keys here: " + list);
+      }
+    }
+  }
+
+  double number(const json& j, const std::string& path) const {
+    if (!j.is_number()) bad(path, std::string("expected a number, got ") + j.type_name());
+    return j.get<double>();
+  }
+  int integer(const json& j, const std::string& path, long lo, long hi) const {
+    if (!j.is_number_integer()) bad(path, std::string("expected an integer, got ") + j.type_name());
+    const long v = j.get<long>();
+    if (v < lo || v > hi) {
+      bad(path, std::to_string(v) + " is outside " + std::to_string(lo) + ".." + std::to_string(hi));
+    }
+    return static_cast<int>(v);
+  }
+  std::string string(const json& j, const std::string& path) const {
+    if (!j.is_string()) bad(path, std::string("expected a string, got ") + j.type_name());
+    return j.get<std::string>();
+  }
+  template <typename Enum>
+  Enum choice(const json& j, const std::string& path,
+              std::initializer_list<std::pair<const char*, Enum>> options) const {
+    const std::string s = string(j, path);
+    std::string list;
+    for (const auto& [name, value] : options) {
+      if (s == name) return value;
+      list += (list.empty() ? "" : ", ") + std::string(name);
+    }
+    bad(path, "'" + s + "' is not one of " + list);
+  }
+  void opt(const json& j, const char* key, const std::string& path, double& out) const {
+    if (j.contains(key)) out = number(j[key], path + "." + key);
+  }
+};
+
+LevelTable read_levels(const Reader& r, const json& j, const LevelTable* base) {
+  const std::string path = "$.levels";
+  r.check_keys(j, path, {"count", "spacing", "min_intensity", "table"});
+  try {
+    if (j.contains("table")) {
+      const json& t = j["table"];
+      if (!t.is_array()) r.bad(path + ".table", "expected an array of intensities in [0, 1]");
+      if (t.size() > 256) r.bad(path + ".table", "holds " + std::to_string(t.size()) + " entries; at most 256");
+      if (j.contains("count") || j.contains("min_intensity")) {
+        r.bad(path, "give either \"table\" or \"count\" (+ \"spacing\", \"min_intensity\"), not both");
+      }
+      if (j.contains("spacing") && j["spacing"] != "table") r.bad(path + ".spacing", "a table's spacing is \"table\"");
+      std::vector<double> v;
+      for (size_t i = 0; i < t.size(); ++i) v.push_back(r.number(t[i], path + ".table[" + std::to_string(i) + "]"));
+      return LevelTable::from_table(std::move(v));
+    }
+    const int count = j.contains("count") ? r.integer(j["count"], path + ".count", 2, 256)
+                                          : (base ? base->levels() : 0);
+    if (!count) r.bad(path + ".count", "missing: give the level count L (2..256) or a \"table\"");
+    LevelSpacing spacing = base && base->spacing() != LevelSpacing::kTable ? base->spacing() : LevelSpacing::kLinear;
+    if (j.contains("spacing")) {
+      spacing = r.choice<LevelSpacing>(j["spacing"], path + ".spacing",
+                                       {{"linear", LevelSpacing::kLinear}, {"logarithmic", LevelSpacing::kLogarithmic}});
+    }
+    double min_intensity = base ? base->min_intensity() : (spacing == LevelSpacing::kLogarithmic ? 0.01 : 0.0);
+    r.opt(j, "min_intensity", path, min_intensity);
+    return spacing == LevelSpacing::kLogarithmic ? LevelTable::logarithmic(count, min_intensity)
+                                                 : LevelTable::linear(count, min_intensity);
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    if (m.rfind(r.source, 0) == 0) throw;
+    r.bad(path, m);
+  }
+}
+
+}  // namespace
+
+DisplaySpec parse_display_spec(const std::string& text, const std::string& source) {
+  Reader r{source};
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw Error(ErrorCode::kInvalidInput, source + ": not valid JSON (" + std::string(e.what()) + ")");
+  }
+  r.check_keys(j, "$", {"name", "description", "base", "width", "height", "levels", "storage",
+                        "intensity", "grid", "layout", "peak_luminance", "theme", "physics"});
+  DisplaySpec d;
+  const bool has_base = j.contains("base");
+  if (has_base) {
+    try {
+      d = find_display_preset(r.string(j["base"], "$.base"));
+    } catch (const Error& e) {
+      const std::string m = e.what();
+      if (m.rfind(source, 0) == 0) throw;
+      r.bad("$.base", m);
+    }
+  }
+  if (j.contains("name")) d.name = r.string(j["name"], "$.name");
+  else if (!has_base) d.name = std::filesystem::path(source).stem().string();
+  if (j.contains("description")) d.description = r.string(j["description"], "$.description");
+  if (j.contains("width")) d.width = r.integer(j["width"], "$.width", 1, 16384);
+  if (j.contains("height")) d.height = r.integer(j["height"], "$.height", 1, 16384);
+  if (!d.width || !d.height) r.bad(!d.width ? "$.width" : "$.height", "missing: give the size in pixels (or a \"base\" preset)");
+  if (j.contains("levels")) d.levels = read_levels(r, j["levels"], has_base ? &d.levels : nullptr);
+  else if (!has_base) r.bad("$.levels", "missing: e.g. {\"count\": 4, \"spacing\": \"linear\"}");
+  if (j.contains("storage")) {
+    d.storage = r.choice<StorageMode>(j["storage"], "$.storage",
+                                      {{"level", StorageMode::kLevelNumber},
+                                       {"intensity", StorageMode::kIntensity},
+                                       {"grid-voltage", StorageMode::kGridVoltage}});
+  }
+  if (j.contains("intensity")) {
+    const json& s = j["intensity"];
+    r.check_keys(s, "$.intensity", {"format", "bits"});
+    if (s.contains("format")) {
+      d.intensity.format = r.choice<IntensityFormat>(s["format"], "$.intensity.format",
+                                                     {{"fixed-point", IntensityFormat::kFixedPoint},
+                                                      {"float32", IntensityFormat::kFloat32}});
+    }
+    if (s.contains("bits")) d.intensity.bits = r.integer(s["bits"], "$.intensity.bits", 1, 32);
+  }
+  if (j.contains("grid")) {
+    const json& g = j["grid"];
+    r.check_keys(g, "$.grid", {"gamma", "cutoff", "dac_bits", "gain"});
+    r.opt(g, "gamma", "$.grid", d.grid.gamma);
+    r.opt(g, "cutoff", "$.grid", d.grid.cutoff);
+    r.opt(g, "gain", "$.grid", d.grid.gain);
+    if (g.contains("dac_bits")) d.grid.dac_bits = r.integer(g["dac_bits"], "$.grid.dac_bits", 1, 16);
+  }
+  if (j.contains("layout")) {
+    const json& l = j["layout"];
+    r.check_keys(l, "$.layout", {"order", "bits_per_pixel", "bit_order", "pitch_bytes"});
+    if (l.contains("order")) {
+      d.layout.order = r.choice<MemoryOrder>(l["order"], "$.layout.order",
+                                             {{"row-major", MemoryOrder::kRowMajor},
+                                              {"vertical-pages", MemoryOrder::kVerticalPages},
+                                              {"line-addressed", MemoryOrder::kLineAddressed},
+                                              {"two-plane", MemoryOrder::kTwoPlane}});
+    }
+    if (l.contains("bits_per_pixel")) d.layout.bits_per_pixel = r.integer(l["bits_per_pixel"], "$.layout.bits_per_pixel", 1, 32);
+    if (l.contains("bit_order")) {
+      d.layout.bit_order = r.choice<BitOrder>(l["bit_order"], "$.layout.bit_order",
+                                              {{"msb-first", BitOrder::kMsbFirst}, {"lsb-first", BitOrder::kLsbFirst}});
+    }
+    if (l.contains("pitch_bytes")) d.layout.pitch_bytes = r.integer(l["pitch_bytes"], "$.layout.pitch_bytes", 0, 1 << 20);
+  } else if (!has_base) {
+    // The narrowest packed row-major layout that holds the stored codes.
+    const int bits = stored_bits(d);
+    d.layout.bits_per_pixel = bits <= 1 ? 1 : bits <= 2 ? 2 : bits <= 4 ? 4 : bits <= 8 ? 8 : bits <= 16 ? 16 : 32;
+  }
+  r.opt(j, "peak_luminance", "$", d.peak_luminance);
+  if (j.contains("theme")) d.theme = r.string(j["theme"], "$.theme");
+  if (j.contains("physics")) {
+    const json& p = j["physics"];
+    r.check_keys(p, "$.physics", {"spot_sigma", "persistence_ms", "refresh_hz", "ghosting"});
+    r.opt(p, "spot_sigma", "$.physics", d.physics.spot_sigma);
+    r.opt(p, "persistence_ms", "$.physics", d.physics.persistence_ms);
+    r.opt(p, "refresh_hz", "$.physics", d.physics.refresh_hz);
+    r.opt(p, "ghosting", "$.physics", d.physics.ghosting);
+  }
+  try {
+    validate(d);
+  } catch (const Error& e) {
+    // validate() names the field as the JSON path under $ spells it (grid.dac_bits ...).
+    throw Error(e.code(), source + ": " + e.what());
+  }
+  return d;
+}
+
+DisplaySpec load_display_spec(const std::string& path) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec) throw Error(ErrorCode::kIo, path + ": cannot read the display spec (" + ec.message() + ")");
+  if (size > kMaxSpecBytes) {
+    throw Error(ErrorCode::kLimit, path + ": display spec of " + std::to_string(size) +
+                                       " bytes is past the 1 MiB limit");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(ErrorCode::kIo, path + ": cannot open the display spec");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_display_spec(text.str(), path);
+}
+
+json display_spec_to_json(const DisplaySpec& d) {
+  json j;
+  j["name"] = d.name;
+  j["description"] = d.description;
+  j["width"] = d.width;
+  j["height"] = d.height;
+  if (d.levels.spacing() == LevelSpacing::kTable) {
+    j["levels"] = {{"table", d.levels.intensities()}};
+  } else {
+    j["levels"] = {{"count", d.level_count()},
+                   {"spacing", to_string(d.levels.spacing())},
+                   {"min_intensity", d.levels.min_intensity()}};
+  }
+  j["storage"] = to_string(d.storage);
+  j["intensity"] = {{"format", to_string(d.intensity.format)}, {"bits", d.intensity.bits}};
+  j["grid"] = {{"gamma", d.grid.gamma}, {"cutoff", d.grid.cutoff}, {"dac_bits", d.grid.dac_bits},
+               {"gain", d.grid.gain}};
+  j["layout"] = {{"order", to_string(d.layout.order)},
+                 {"bits_per_pixel", d.layout.bits_per_pixel},
+                 {"bit_order", to_string(d.layout.bit_order)},
+                 {"pitch_bytes", d.layout.pitch_bytes}};
+  j["peak_luminance"] = d.peak_luminance;
+  j["theme"] = d.theme;
+  j["physics"] = {{"spot_sigma", d.physics.spot_sigma},
+                  {"persistence_ms", d.physics.persistence_ms},
+                  {"refresh_hz", d.physics.refresh_hz},
+                  {"ghosting", d.physics.ghosting}};
+  return j;
+}
+
+DisplaySpec resolve_display(const std::string& value) {
+  const bool json_name = value.size() > 5 && value.compare(value.size() - 5, 5, ".json") == 0;
+  std::error_code ec;
+  if (json_name || std::filesystem::is_regular_file(value, ec)) return load_display_spec(value);
+  return find_display_preset(value);
+}
+
+}  // namespace phosphor

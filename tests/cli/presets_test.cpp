@@ -1,0 +1,127 @@
+// `phosphor demo --display P` for every preset: the files agree with each other and with
+// the display they claim, and the screen shows the levels in the preset's own colours.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+
+#include "driver/encode.h"
+#include "driver/presets.h"
+#include "io/image_io.h"
+#include "sim/screen.h"
+
+namespace phosphor {
+namespace {
+
+namespace fs = std::filesystem;
+
+int run_quiet(const std::string& args, std::string* output) {
+  const std::string cmd = std::string(PHOSPHOR_BIN) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return -1;
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) output->append(buf.data(), n);
+  const int status = pclose(p);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+class DemoOnPreset : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(DemoOnPreset, WritesACorrectScreenAndLevels) {
+  const DisplaySpec& d = find_display_preset(GetParam());
+  const fs::path dir = fs::temp_directory_path() / ("phosphor_preset_" + std::to_string(::getpid()) + "_" + d.name);
+  fs::remove_all(dir);
+  std::string out;
+  ASSERT_EQ(run_quiet("demo --display " + d.name + " --out " + dir.string(), &out), 0) << out;
+
+  // levels.pgm: one level per pixel, maxval L − 1, equal to the device's bytes decoded.
+  const RawImage levels = read_pnm((dir / "levels.pgm").string());
+  EXPECT_EQ(levels.maxval, d.level_count() - 1);
+  ASSERT_EQ(levels.samples.width(), d.width);
+  ASSERT_EQ(levels.samples.height(), d.height);
+  std::ifstream fb_in(dir / "framebuffer.bin", std::ios::binary);
+  const std::vector<uint8_t> fb((std::istreambuf_iterator<char>(fb_in)), std::istreambuf_iterator<char>());
+  ASSERT_EQ(fb.size(), framebuffer_size(d));
+  const LevelFrame decoded = decode(d, fb);
+  std::vector<size_t> histogram(d.level_count(), 0);
+  for (size_t i = 0; i < decoded.samples().size(); ++i) {
+    ASSERT_EQ(decoded.samples()[i], levels.samples.samples()[i]) << d.name << " pixel " << i;
+    ++histogram[decoded.samples()[i]];
+  }
+  int used = 0;
+  for (size_t c : histogram) used += c > 0;
+  EXPECT_GE(used, std::min(d.level_count(), 2)) << "the demo uses more than one level";
+
+  // The picture keeps the scene's tone: the mean displayed intensity of the levels is
+  // the mean of the shaded intensity saturated to the display's range (ordered dither
+  // preserves the mean), viewing condition: whole-frame average in linear light.
+  const Frame<float> intensity = read_pfm((dir / "intensity.pfm").string());
+  const std::vector<uint32_t> codes = stored_values(d);
+  double shaded = 0, shown = 0;
+  for (size_t i = 0; i < decoded.samples().size(); ++i) {
+    shaded += std::clamp(static_cast<double>(intensity.samples()[i]), d.levels.min_intensity(), 1.0);
+    shown += intensity_of_stored(d, codes[decoded.samples()[i]]);
+  }
+  shaded /= decoded.samples().size();
+  shown /= decoded.samples().size();
+  EXPECT_NEAR(shown, shaded, 0.02) << d.name;
+
+  // screen.png: every pixel is its level's colour in the preset's theme.
+  const RawImage screen = read_png((dir / "screen.png").string());
+  ASSERT_EQ(screen.samples.width(), d.width);
+  ASSERT_EQ(screen.samples.height(), d.height);
+  ASSERT_EQ(screen.samples.channels(), 3);
+  std::vector<std::array<int, 3>> colour(d.level_count());
+  for (int k = 0; k < d.level_count(); ++k) {
+    const Frame<float> one(1, 1, 1, static_cast<float>(intensity_of_stored(d, codes[k])));
+    const Frame<uint8_t> px = sim::render_screen(one, {1, 0, d.theme});
+    colour[k] = {px.at(0, 0, 0), px.at(0, 0, 1), px.at(0, 0, 2)};
+  }
+  for (int y = 0; y < d.height; y += 3) {
+    for (int x = 0; x < d.width; x += 3) {
+      const auto& want = colour[decoded.at(x, y)];
+      for (int c = 0; c < 3; ++c) ASSERT_EQ(screen.samples.at(x, y, c), want[c]) << d.name << " " << x << "," << y;
+    }
+  }
+  const auto report = nlohmann::json::parse(std::ifstream(dir / "report.json"));
+  EXPECT_EQ(report["display"]["name"], d.name);
+  EXPECT_EQ(report["display"]["levels"], d.level_count());
+  EXPECT_EQ(report["display"]["level_intensity"].size(), static_cast<size_t>(d.level_count()));
+  fs::remove_all(dir);
+}
+
+std::vector<std::string> preset_names() {
+  std::vector<std::string> names;
+  for (const auto& d : display_presets()) names.push_back(d.name);
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(AllPresets, DemoOnPreset, ::testing::ValuesIn(preset_names()),
+                         [](const auto& p) {
+                           std::string n = p.param;
+                           for (char& c : n) if (c == '-') c = '_';
+                           return n;
+                         });
+
+TEST(DemoOnSpecFile, ADisplayFromJson) {
+  const fs::path dir = fs::temp_directory_path() / ("phosphor_specfile_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "tiny.json") << R"({"name": "tiny-amber", "base": "crt32-640x480", "width": 80, "height": 60, "theme": "amber"})";
+  std::string out;
+  ASSERT_EQ(run_quiet("demo --display " + (dir / "tiny.json").string() + " --out " + (dir / "o").string(), &out), 0) << out;
+  EXPECT_EQ(read_pnm((dir / "o" / "levels.pgm").string()).samples.width(), 80);
+  std::ofstream(dir / "bad.json") << R"({"base": "crt32-640x480", "grid": {"gamma": "2.5"}})";
+  out.clear();
+  EXPECT_NE(run_quiet("demo --display " + (dir / "bad.json").string() + " --out " + (dir / "o").string(), &out), 0);
+  EXPECT_NE(out.find("bad.json: $.grid.gamma: expected a number"), std::string::npos) << out;
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace phosphor
