@@ -16,3 +16,4 @@ if(PHOSPHOR_BUILD_TESTS OR PHOSPHOR_BUILD_BENCH)
   # simulated devices; tests and benchmarks need it, so it is REQUIRED there (no skipping).
   pkg_check_modules(UMOCKDEV REQUIRED IMPORTED_TARGET umockdev-1.0)
 endif()
+find_package(tinyobjloader REQUIRED)

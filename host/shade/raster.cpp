@@ -1,21 +1,31 @@
 #include "host/shade/raster.h"
 
 #include <algorithm>
-#include <array>
+#include <atomic>
 #include <cmath>
 #include <glm/ext/matrix_clip_space.hpp>
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/geometric.hpp>
+#include <thread>
 
 namespace phosphor::shade {
 
-GBuffer::GBuffer(int w, int h)
-    : width(w),
-      height(h),
-      depth(static_cast<size_t>(w) * h, 1.0f),
-      position(static_cast<size_t>(w) * h),
-      normal(static_cast<size_t>(w) * h),
-      material(static_cast<size_t>(w) * h, -1) {}
+void VisibilityBuffer::reset(int w, int h, bool only_depth) {
+  width = w;
+  height = h;
+  depth_only = only_depth;
+  const size_t n = static_cast<size_t>(w) * h;
+  depth.assign(n, 0.0f);
+  if (only_depth) {
+    triangle.clear();
+    b1.clear();
+    b2.clear();
+  } else {
+    triangle.assign(n, kNoTriangle);
+    b1.resize(n);
+    b2.resize(n);
+  }
+}
 
 glm::dmat4 view_projection(const Camera& camera, int width, int height) {
   const glm::dmat4 view = glm::lookAt(camera.eye, camera.target, camera.up);
@@ -25,107 +35,323 @@ glm::dmat4 view_projection(const Camera& camera, int width, int height) {
   return proj * view;
 }
 
+float far_key(const Camera& camera) { return static_cast<float>(1.0 / camera.far_plane); }
+
+void parallel_for(int n, int threads, const std::function<void(int)>& fn) {
+  threads = std::max(1, std::min(threads, n));
+  if (threads == 1) {
+    for (int i = 0; i < n; ++i) fn(i);
+    return;
+  }
+  std::atomic<int> next{0};
+  auto worker = [&] {
+    for (int i = next++; i < n; i = next++) fn(i);
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+}
+
 namespace {
+
+constexpr int kSubBits = 8;
+constexpr int64_t kSub = 1 << kSubBits;
+// Guard band in NDC units: |x/w|, |y/w| ≤ kGuard keeps fixed-point coordinates below
+// 2^29 for frames up to 16384 px, so edge products stay inside int64.
+constexpr double kGuard = 64.0;
 
 struct ClipVertex {
   glm::dvec4 clip;
-  glm::dvec3 position;
-  glm::dvec3 normal;
+  double b1, b2;  // barycentrics in the original triangle
 };
 
-// Sutherland–Hodgman against w > near-epsilon (the near plane in clip space is z > -w;
-// clipping on z + w >= 0 keeps every vertex in front of the camera).
-int clip_near(const std::array<ClipVertex, 3>& in, std::array<ClipVertex, 4>& out) {
-  int n = 0;
-  for (int i = 0; i < 3; ++i) {
+// Sutherland–Hodgman against one plane: keep dist(v) ≥ 0.
+template <typename Dist>
+int clip_plane(const ClipVertex* in, int n, ClipVertex* out, Dist dist) {
+  int m = 0;
+  for (int i = 0; i < n; ++i) {
     const ClipVertex& a = in[i];
-    const ClipVertex& b = in[(i + 1) % 3];
-    const double da = a.clip.z + a.clip.w;
-    const double db = b.clip.z + b.clip.w;
-    if (da >= 0) out[n++] = a;
+    const ClipVertex& b = in[(i + 1) % n];
+    const double da = dist(a.clip), db = dist(b.clip);
+    if (da >= 0) out[m++] = a;
     if ((da >= 0) != (db >= 0)) {
       const double t = da / (da - db);
-      out[n++] = ClipVertex{a.clip + t * (b.clip - a.clip), a.position + t * (b.position - a.position),
-                            a.normal + t * (b.normal - a.normal)};
+      out[m++] = {a.clip + t * (b.clip - a.clip), a.b1 + t * (b.b1 - a.b1), a.b2 + t * (b.b2 - a.b2)};
     }
   }
-  return n;
+  return m;
 }
 
-struct ScreenVertex {
-  double x, y, z, inv_w;
-  glm::dvec3 position_over_w;
-  glm::dvec3 normal_over_w;
+struct Setup {
+  int64_t x[3], y[3];  // fixed point, 8 sub-pixel bits
+  float key[3];
+  float inv_w[3];
+  float ob1[3], ob2[3];  // original-triangle barycentrics at each vertex
+  uint32_t triangle;
+  bool clipped;
+  bool swapped;  // vertices 1 and 2 exchanged to make the area positive
+  int bx0, by0, bx1, by1;  // pixel bounding box, inclusive, clamped to the frame
 };
 
-// Top-left rule: an edge owns the pixels exactly on it when it is a top edge or a left
-// edge, so shared edges are drawn once.
-bool is_top_left(const ScreenVertex& a, const ScreenVertex& b) {
-  const double dy = b.y - a.y, dx = b.x - a.x;
-  return (dy == 0 && dx < 0) || dy > 0;
+struct Context {
+  const RasterJob& job;
+  int width, height;
+  std::vector<glm::dvec4> clip;  // per geometry vertex
+};
+
+bool top_left(int64_t ax, int64_t ay, int64_t bx, int64_t by) {
+  const int64_t dy = by - ay, dx = bx - ax;
+  return (dy == 0 && dx > 0) || dy < 0;
 }
 
-void draw_triangle(ScreenVertex v0, ScreenVertex v1, ScreenVertex v2, int material, GBuffer& g) {
-  double area = (v1.x - v0.x) * (v2.y - v0.y) - (v1.y - v0.y) * (v2.x - v0.x);
-  if (area == 0.0 || !std::isfinite(area)) return;
-  // Back faces are drawn too (a plane seen from below); normals are flipped at shading.
-  if (area < 0) {
-    std::swap(v1, v2);
-    area = -area;
-  }
-  const int x_min = std::max(0, static_cast<int>(std::floor(std::min({v0.x, v1.x, v2.x}))));
-  const int x_max = std::min(g.width - 1, static_cast<int>(std::ceil(std::max({v0.x, v1.x, v2.x}))));
-  const int y_min = std::max(0, static_cast<int>(std::floor(std::min({v0.y, v1.y, v2.y}))));
-  const int y_max = std::min(g.height - 1, static_cast<int>(std::ceil(std::max({v0.y, v1.y, v2.y}))));
-  const bool tl0 = is_top_left(v1, v2), tl1 = is_top_left(v2, v0), tl2 = is_top_left(v0, v1);
-  auto edge = [](const ScreenVertex& a, const ScreenVertex& b, double px, double py) {
-    return (b.x - a.x) * (py - a.y) - (b.y - a.y) * (px - a.x);
-  };
-  for (int y = y_min; y <= y_max; ++y) {
-    const double py = y + 0.5;
-    for (int x = x_min; x <= x_max; ++x) {
-      const double px = x + 0.5;
-      const double w0 = edge(v1, v2, px, py);
-      const double w1 = edge(v2, v0, px, py);
-      const double w2 = edge(v0, v1, px, py);
-      if (w0 < 0 || w1 < 0 || w2 < 0) continue;
-      if ((w0 == 0 && !tl0) || (w1 == 0 && !tl1) || (w2 == 0 && !tl2)) continue;
-      const double b0 = w0 / area, b1 = w1 / area, b2 = w2 / area;
-      const double z = b0 * v0.z + b1 * v1.z + b2 * v2.z;
-      if (z < 0.0 || z > 1.0) continue;
-      const size_t i = g.index(x, y);
-      if (z >= g.depth[i]) continue;
-      const double inv_w = b0 * v0.inv_w + b1 * v1.inv_w + b2 * v2.inv_w;
-      g.depth[i] = static_cast<float>(z);
-      g.position[i] =
-          (b0 * v0.position_over_w + b1 * v1.position_over_w + b2 * v2.position_over_w) / inv_w;
-      g.normal[i] = (b0 * v0.normal_over_w + b1 * v1.normal_over_w + b2 * v2.normal_over_w) / inv_w;
-      g.material[i] = material;
+// Turns one polygon (clip space) into setups, a fan of triangles.
+void emit(const Context& c, const ClipVertex* poly, int n, uint32_t tri, bool clipped, bool cull,
+          std::vector<Setup>& out) {
+  if (n < 3) return;
+  struct Screen {
+    int64_t x, y;
+    float key, inv_w, b1, b2;
+  } sv[12];
+  for (int k = 0; k < n; ++k) {
+    const double w = poly[k].clip.w;
+    const double inv_w = 1.0 / w;
+    const double nx = poly[k].clip.x * inv_w, ny = poly[k].clip.y * inv_w, nz = poly[k].clip.z * inv_w;
+    const double sx = (nx * 0.5 + 0.5) * c.width, sy = (0.5 - ny * 0.5) * c.height;
+    float key;
+    float iw;
+    if (c.job.projection == Projection::kPerspective) {
+      key = static_cast<float>(inv_w);
+      iw = key;
+    } else {
+      key = static_cast<float>(0.5 - 0.5 * nz);
+      iw = 1.0f;
     }
+    sv[k] = {std::llround(sx * kSub), std::llround(sy * kSub), key, iw, static_cast<float>(poly[k].b1),
+             static_cast<float>(poly[k].b2)};
   }
+  for (int k = 1; k + 1 < n; ++k) {
+    Screen v0 = sv[0], v1 = sv[k], v2 = sv[k + 1];
+    const int64_t area = (v1.x - v0.x) * (v2.y - v0.y) - (v1.y - v0.y) * (v2.x - v0.x);
+    if (area == 0) continue;
+    // Front faces (counter-clockwise in NDC) have area < 0 once y points down.
+    if (cull && area > 0) continue;
+    Setup s;
+    s.swapped = area < 0;
+    if (area < 0) std::swap(v1, v2);
+    const Screen* v[3] = {&v0, &v1, &v2};
+    int64_t minx = INT64_MAX, maxx = INT64_MIN, miny = INT64_MAX, maxy = INT64_MIN;
+    for (int i = 0; i < 3; ++i) {
+      s.x[i] = v[i]->x;
+      s.y[i] = v[i]->y;
+      s.key[i] = v[i]->key;
+      s.inv_w[i] = v[i]->inv_w;
+      s.ob1[i] = v[i]->b1;
+      s.ob2[i] = v[i]->b2;
+      minx = std::min(minx, s.x[i]);
+      maxx = std::max(maxx, s.x[i]);
+      miny = std::min(miny, s.y[i]);
+      maxy = std::max(maxy, s.y[i]);
+    }
+    // Pixel centres sit at (i + 0.5)·kSub.
+    s.bx0 = static_cast<int>(std::max<int64_t>(0, (minx - kSub / 2 + kSub - 1) >> kSubBits));
+    s.by0 = static_cast<int>(std::max<int64_t>(0, (miny - kSub / 2 + kSub - 1) >> kSubBits));
+    s.bx1 = static_cast<int>(std::min<int64_t>(c.width - 1, (maxx - kSub / 2) >> kSubBits));
+    s.by1 = static_cast<int>(std::min<int64_t>(c.height - 1, (maxy - kSub / 2) >> kSubBits));
+    if (s.bx0 > s.bx1 || s.by0 > s.by1) continue;
+    s.triangle = tri;
+    s.clipped = clipped || k > 1;
+    out.push_back(s);
+  }
+}
+
+void setup_triangle(const Context& c, uint32_t tri, std::vector<Setup>& out) {
+  const Geometry& g = *c.job.geometry;
+  const uint32_t* idx = &g.indices[3 * static_cast<size_t>(tri)];
+  ClipVertex a[12], b[12];
+  a[0] = {c.clip[idx[0]], 0.0, 0.0};
+  a[1] = {c.clip[idx[1]], 1.0, 0.0};
+  a[2] = {c.clip[idx[2]], 0.0, 1.0};
+  bool inside = true, outside_any = false;
+  for (int k = 0; k < 3; ++k) {
+    const glm::dvec4& p = a[k].clip;
+    const double gw = kGuard * p.w;
+    if (!(p.z + p.w >= 0 && std::abs(p.x) <= gw && std::abs(p.y) <= gw)) inside = false;
+  }
+  // Trivial reject: all three outside the same frustum side.
+  auto all_out = [&](auto f) { return f(a[0].clip) && f(a[1].clip) && f(a[2].clip); };
+  outside_any = all_out([](const glm::dvec4& p) { return p.x > p.w; }) ||
+                all_out([](const glm::dvec4& p) { return p.x < -p.w; }) ||
+                all_out([](const glm::dvec4& p) { return p.y > p.w; }) ||
+                all_out([](const glm::dvec4& p) { return p.y < -p.w; }) ||
+                all_out([](const glm::dvec4& p) { return p.z + p.w < 0; });
+  if (outside_any) return;
+  for (int k = 0; k < 3; ++k) {
+    const glm::dvec4& p = a[k].clip;
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || !std::isfinite(p.w)) return;
+  }
+  const bool cull = c.job.cull_back_faces && g.objects[g.triangle_object[tri]].closed;
+  if (inside) {
+    emit(c, a, 3, tri, false, cull, out);
+    return;
+  }
+  int n = 3;
+  n = clip_plane(a, n, b, [](const glm::dvec4& p) { return p.z + p.w; });
+  // Keep w > 0 strictly even when near ≈ 0 (orthographic views have w = 1).
+  n = clip_plane(b, n, a, [](const glm::dvec4& p) { return p.w - 1e-300; });
+  n = clip_plane(a, n, b, [](const glm::dvec4& p) { return kGuard * p.w - p.x; });
+  n = clip_plane(b, n, a, [](const glm::dvec4& p) { return kGuard * p.w + p.x; });
+  n = clip_plane(a, n, b, [](const glm::dvec4& p) { return kGuard * p.w - p.y; });
+  n = clip_plane(b, n, a, [](const glm::dvec4& p) { return kGuard * p.w + p.y; });
+  emit(c, a, n, tri, true, cull, out);
+}
+
+// Rasterizes setup s inside the pixel rectangle [x0,x1]×[y0,y1]; frag(x, y, key, λ1, λ2).
+template <typename Frag>
+inline void raster_setup(const Setup& s, int x0, int y0, int x1, int y1, Frag&& frag) {
+  x0 = std::max(x0, s.bx0);
+  y0 = std::max(y0, s.by0);
+  x1 = std::min(x1, s.bx1);
+  y1 = std::min(y1, s.by1);
+  if (x0 > x1 || y0 > y1) return;
+  // Edge i is opposite vertex i: e0 = E(v1→v2), e1 = E(v2→v0), e2 = E(v0→v1).
+  const int i0[3] = {1, 2, 0}, i1[3] = {2, 0, 1};
+  int64_t e_row[3], step_x[3], step_y[3], bias[3];
+  const int64_t px = static_cast<int64_t>(x0) * kSub + kSub / 2;
+  const int64_t py = static_cast<int64_t>(y0) * kSub + kSub / 2;
+  for (int e = 0; e < 3; ++e) {
+    const int64_t ax = s.x[i0[e]], ay = s.y[i0[e]], bx = s.x[i1[e]], by = s.y[i1[e]];
+    e_row[e] = (bx - ax) * (py - ay) - (by - ay) * (px - ax);
+    step_x[e] = -(by - ay) * kSub;
+    step_y[e] = (bx - ax) * kSub;
+    bias[e] = top_left(ax, ay, bx, by) ? 0 : -1;
+    e_row[e] += bias[e];
+  }
+  const double area_d = static_cast<double>((s.x[1] - s.x[0]) * (s.y[2] - s.y[0]) - (s.y[1] - s.y[0]) * (s.x[2] - s.x[0]));
+  const float inv_area = static_cast<float>(1.0 / area_d);
+  for (int y = y0; y <= y1; ++y) {
+    int64_t e0 = e_row[0], e1 = e_row[1], e2 = e_row[2];
+    for (int x = x0; x <= x1; ++x) {
+      if ((e0 | e1 | e2) >= 0) {
+        const float l1 = static_cast<float>(e1 - bias[1]) * inv_area;
+        const float l2 = static_cast<float>(e2 - bias[2]) * inv_area;
+        frag(x, y, l1, l2);
+      }
+      e0 += step_x[0];
+      e1 += step_x[1];
+      e2 += step_x[2];
+    }
+    e_row[0] += step_y[0];
+    e_row[1] += step_y[1];
+    e_row[2] += step_y[2];
+  }
+}
+
+// Barycentrics of the original triangle from the setup's screen barycentrics.
+inline void original_barycentrics(const Setup& s, float l1, float l2, float key, float& b1, float& b2) {
+  const float l0 = 1.0f - l1 - l2;
+  const float q0 = l0 * s.inv_w[0], q1 = l1 * s.inv_w[1], q2 = l2 * s.inv_w[2];
+  const float inv_sum = 1.0f / (q0 + q1 + q2);
+  (void)key;
+  const float c1 = q1 * inv_sum, c2 = q2 * inv_sum;
+  if (!s.clipped) {
+    b1 = s.swapped ? c2 : c1;
+    b2 = s.swapped ? c1 : c2;
+  } else {
+    const float c0 = 1.0f - c1 - c2;
+    b1 = c0 * s.ob1[0] + c1 * s.ob1[1] + c2 * s.ob1[2];
+    b2 = c0 * s.ob2[0] + c1 * s.ob2[1] + c2 * s.ob2[2];
+  }
+}
+
+inline float interpolate_key(const Setup& s, float l1, float l2) {
+  return s.key[0] + l1 * (s.key[1] - s.key[0]) + l2 * (s.key[2] - s.key[0]);
+}
+
+// Transforms every vertex and sets up the job's triangles, `threads` slices in order.
+std::vector<std::vector<Setup>> setup_all(Context& c) {
+  const Geometry& g = *c.job.geometry;
+  const int threads = std::max(1, c.job.threads);
+  c.clip.resize(g.positions.size());
+  const int vchunks = static_cast<int>(std::min<size_t>(threads, std::max<size_t>(1, g.positions.size() / 4096 + 1)));
+  parallel_for(vchunks, threads, [&](int k) {
+    const size_t n = g.positions.size();
+    const size_t lo = n * k / vchunks, hi = n * (k + 1) / vchunks;
+    for (size_t i = lo; i < hi; ++i) c.clip[i] = c.job.view_projection * glm::dvec4(g.positions[i], 1.0);
+  });
+  const std::vector<uint32_t>& tris = *c.job.triangles;
+  const int slices = static_cast<int>(std::min<size_t>(threads, std::max<size_t>(1, tris.size() / 2048 + 1)));
+  std::vector<std::vector<Setup>> setups(slices);
+  parallel_for(slices, threads, [&](int k) {
+    const size_t lo = tris.size() * k / slices, hi = tris.size() * (k + 1) / slices;
+    setups[k].reserve(hi - lo);
+    for (size_t i = lo; i < hi; ++i) setup_triangle(c, tris[i], setups[k]);
+  });
+  return setups;
 }
 
 }  // namespace
 
-void rasterize(const std::vector<Mesh>& meshes, const glm::dmat4& vp, GBuffer& g) {
-  for (const Mesh& mesh : meshes) {
-    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-      std::array<ClipVertex, 3> tri;
-      for (int k = 0; k < 3; ++k) {
-        const uint32_t idx = mesh.indices[t + k];
-        tri[k] = {vp * glm::dvec4(mesh.positions[idx], 1.0), mesh.positions[idx], mesh.normals[idx]};
+void rasterize(const RasterJob& job, VisibilityBuffer& out) {
+  Context c{job, out.width, out.height, {}};
+  std::vector<std::vector<Setup>> setups = setup_all(c);
+  const int tiles_x = (out.width + kTileSize - 1) / kTileSize;
+  const int tiles_y = (out.height + kTileSize - 1) / kTileSize;
+  const int tiles = tiles_x * tiles_y;
+  // Bin: for every slice, the setups touching each tile, in order.
+  std::vector<std::vector<std::vector<uint32_t>>> bins(setups.size());
+  parallel_for(static_cast<int>(setups.size()), job.threads, [&](int k) {
+    bins[k].resize(tiles);
+    for (uint32_t i = 0; i < setups[k].size(); ++i) {
+      const Setup& s = setups[k][i];
+      for (int ty = s.by0 / kTileSize; ty <= s.by1 / kTileSize; ++ty) {
+        for (int tx = s.bx0 / kTileSize; tx <= s.bx1 / kTileSize; ++tx) bins[k][ty * tiles_x + tx].push_back(i);
       }
-      std::array<ClipVertex, 4> poly;
-      const int n = clip_near(tri, poly);
-      if (n < 3) continue;
-      std::array<ScreenVertex, 4> sv;
-      for (int k = 0; k < n; ++k) {
-        const double inv_w = 1.0 / poly[k].clip.w;
-        const glm::dvec3 ndc = glm::dvec3(poly[k].clip) * inv_w;
-        sv[k] = {(ndc.x * 0.5 + 0.5) * g.width, (0.5 - ndc.y * 0.5) * g.height, ndc.z * 0.5 + 0.5,
-                 inv_w, poly[k].position * inv_w, poly[k].normal * inv_w};
+    }
+  });
+  const float min_key = job.min_key;
+  parallel_for(tiles, job.threads, [&](int t) {
+    const int x0 = (t % tiles_x) * kTileSize, y0 = (t / tiles_x) * kTileSize;
+    const int x1 = std::min(out.width, x0 + kTileSize) - 1, y1 = std::min(out.height, y0 + kTileSize) - 1;
+    for (size_t k = 0; k < setups.size(); ++k) {
+      for (uint32_t i : bins[k][t]) {
+        const Setup& s = setups[k][i];
+        if (out.depth_only) {
+          raster_setup(s, x0, y0, x1, y1, [&](int x, int y, float l1, float l2) {
+            const float key = interpolate_key(s, l1, l2);
+            const size_t p = out.index(x, y);
+            if (key > out.depth[p] && key >= min_key) out.depth[p] = key;
+          });
+        } else {
+          raster_setup(s, x0, y0, x1, y1, [&](int x, int y, float l1, float l2) {
+            const float key = interpolate_key(s, l1, l2);
+            const size_t p = out.index(x, y);
+            if (key > out.depth[p] && key >= min_key) {
+              out.depth[p] = key;
+              out.triangle[p] = s.triangle;
+              original_barycentrics(s, l1, l2, key, out.b1[p], out.b2[p]);
+            }
+          });
+        }
       }
-      for (int k = 1; k + 1 < n; ++k) draw_triangle(sv[0], sv[k], sv[k + 1], mesh.material, g);
+    }
+  });
+}
+
+void for_each_fragment(const RasterJob& job, int width, int height,
+                       const std::function<void(const Fragment&)>& visit) {
+  RasterJob one = job;
+  Context c{one, width, height, {}};
+  std::vector<std::vector<Setup>> setups = setup_all(c);
+  for (const auto& slice : setups) {
+    for (const Setup& s : slice) {
+      raster_setup(s, 0, 0, width - 1, height - 1, [&](int x, int y, float l1, float l2) {
+        const float key = interpolate_key(s, l1, l2);
+        if (key < job.min_key) return;
+        Fragment f{x, y, key, s.triangle, 0, 0};
+        original_barycentrics(s, l1, l2, key, f.b1, f.b2);
+        visit(f);
+      });
     }
   }
 }

@@ -1,32 +1,72 @@
-// Z-buffer rasterization of triangle meshes into a G-buffer: for every pixel, the
-// nearest surface's world position, normal and material. Shading reads it afterwards,
-// so each visible pixel is shaded exactly once.
+// Z-buffer rasterization into a visibility buffer: for every pixel the nearest
+// triangle's id and its perspective-correct barycentrics, so shading runs once per
+// visible pixel afterwards (deferred shading).
+//
+// Half-space (edge-function) rasterization in 64-bit fixed point with 8 sub-pixel bits
+// and the top-left fill rule; triangles are set up and binned into 64×64 tiles by one
+// thread per slice of the triangle list, then tiles are rasterized by the worker threads
+// (each tile by one thread, so no locks on the buffer; bins keep submission order, so
+// the result does not depend on the thread count). Depth is a "nearness" key that is
+// affine in screen space: 1/w for perspective (reversed float depth, so precision does
+// not bunch at the near plane) and 1 − z for orthographic views. Clipping is needed only
+// at the near plane and at a guard band far outside the frame.
 #pragma once
 
+#include <cstdint>
+#include <functional>
 #include <glm/mat4x4.hpp>
-#include <glm/vec3.hpp>
 #include <vector>
 
 #include "host/shade/mesh.h"
 
 namespace phosphor::shade {
 
-struct GBuffer {
+inline constexpr uint32_t kNoTriangle = 0xffffffffu;
+inline constexpr int kTileSize = 64;
+
+enum class Projection { kPerspective, kOrthographic };
+
+struct VisibilityBuffer {
   int width = 0;
   int height = 0;
-  std::vector<float> depth;  // NDC depth in [0,1]; 1 = background (far plane)
-  std::vector<glm::dvec3> position;
-  std::vector<glm::dvec3> normal;
-  std::vector<int> material;  // -1 where no surface was drawn
+  bool depth_only = false;
+  std::vector<float> depth;        // nearness key, 0 = nothing drawn; greater is nearer
+  std::vector<uint32_t> triangle;  // kNoTriangle where nothing was drawn
+  std::vector<float> b1, b2;       // barycentric weights of the triangle's vertices 1 and 2
 
-  GBuffer(int w, int h);
+  void reset(int w, int h, bool only_depth = false);
   size_t index(int x, int y) const { return static_cast<size_t>(y) * width + x; }
 };
 
-glm::dmat4 view_projection(const Camera& camera, int width, int height);
+struct RasterJob {
+  const Geometry* geometry = nullptr;
+  const std::vector<uint32_t>* triangles = nullptr;  // which triangles, in order (required)
+  glm::dmat4 view_projection{1.0};
+  Projection projection = Projection::kPerspective;
+  float min_key = 0.0f;         // fragments with a smaller key (beyond the far plane) are dropped
+  bool cull_back_faces = false;  // of closed objects (their back faces are never seen)
+  int threads = 1;
+};
 
-// Draws every triangle with the top-left fill rule, perspective-correct interpolation and
-// clipping at the near plane. Pixel (x, y) samples at (x+0.5, y+0.5); row 0 is the top.
-void rasterize(const std::vector<Mesh>& meshes, const glm::dmat4& view_projection, GBuffer& gbuffer);
+// Depth-tested rasterization of the job's triangles into `out` (already reset).
+void rasterize(const RasterJob& job, VisibilityBuffer& out);
+
+// Every fragment of the job's triangles, triangle by triangle in list order, with no
+// depth test (the caller tests): used for the depth-sorted transparent pass.
+struct Fragment {
+  int x, y;
+  float key;
+  uint32_t triangle;
+  float b1, b2;
+};
+void for_each_fragment(const RasterJob& job, int width, int height,
+                       const std::function<void(const Fragment&)>& visit);
+
+// The camera's view-projection (OpenGL clip conventions) and the nearness key of its far plane.
+glm::dmat4 view_projection(const Camera& camera, int width, int height);
+float far_key(const Camera& camera);
+
+// Runs fn(i) for i in [0, n) on up to `threads` threads (the calling one included).
+void parallel_for(int n, int threads, const std::function<void(int)>& fn);
 
 }  // namespace phosphor::shade

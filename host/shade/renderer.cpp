@@ -1,107 +1,491 @@
 #include "host/shade/renderer.h"
 
+#include <algorithm>
+#include <array>
+#include <cfloat>
+#include <chrono>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <thread>
+#include <type_traits>
+#include <utility>
 
 #include "driver/error.h"
 #include "host/shade/lighting.h"
 #include "host/shade/mesh.h"
 #include "host/shade/raster.h"
+#include "host/shade/shadow_map.h"
+#include "host/shade/shadow_pattern.h"
+#include "host/shade/shadow_polyhedra.h"
+#include "host/shade/texture.h"
 
 namespace phosphor::shade {
 
 namespace {
-[[noreturn]] void bad(const std::string& path, const std::string& what) {
-  throw Error(ErrorCode::kInvalidInput, "scene " + path + ": " + what);
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
 }
-void finite(const std::string& path, double v) {
-  if (!std::isfinite(v)) bad(path, "must be a finite number");
+
+struct PreparedMaterial {
+  Rgb kd{0.0};
+  SpecularCurve curve;
+  double w_const = 0.0;
+  double exponent = 1.0;
+  bool has_specular = false;
+  const Texture* pattern = nullptr;
+  MappingBasis pattern_map;
+  const Texture* reflectivity = nullptr;
+  MappingBasis reflectivity_map;
+  const Texture* bump = nullptr;
+  MappingBasis bump_map;
+  double bump_height = 0.0;
+  double r = 1.0;
+  double refraction_shift = 0.0;
+};
+
+struct PreparedLight {
+  const std::vector<LightSample>* samples = nullptr;
+  const ShadowMap* map = nullptr;
+  const ShadowPattern* pattern = nullptr;
+  std::vector<const ShadowPolyhedra*> polyhedra;  // per sample; per-pixel test (polyhedra, or pattern fallback)
+  bool per_sample_test = false;                   // shadow kind is polyhedra
+};
+
+struct Prepared {
+  const Geometry* geometry = nullptr;
+  std::vector<PreparedMaterial> materials;
+  std::vector<PreparedLight> lights;
+  Rgb ambient{0.0};
+  glm::dvec3 eye{0.0};
+};
+
+glm::dvec3 safe_unit(const glm::dvec3& v, const glm::dvec3& fallback) {
+  const double l2 = glm::dot(v, v);
+  if (!(l2 > 1e-300) || !(l2 < 1e300)) return fallback;
+  return v / std::sqrt(l2);
 }
-void finite(const std::string& path, const glm::dvec3& v) {
-  if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) {
-    bad(path, "every component must be a finite number");
+
+// The model at one visible point of triangle `tri`, with the stages of F compiled in.
+// Every stage that F leaves out is absent from the machine code; every stage F keeps runs
+// with identity data (white pattern, flat bump, visibility 1) where a material or light
+// does not use it, so the forced all-features path gives bit-identical results.
+template <uint32_t F>
+struct Kernel {
+  static constexpr bool kColourPath = (F & kColour) != 0;
+  using C = std::conditional_t<kColourPath, Rgb, double>;
+
+  static C col(const Rgb& c) {
+    if constexpr (kColourPath) return c;
+    else return c.r;
+  }
+
+  static C shade(const Prepared& sc, uint32_t tri, float fb1, float fb2, glm::dvec3* normal_out) {
+    const Geometry& g = *sc.geometry;
+    const uint32_t* idx = &g.indices[3 * static_cast<size_t>(tri)];
+    const glm::dvec3& p0 = g.positions[idx[0]];
+    const glm::dvec3& p1 = g.positions[idx[1]];
+    const glm::dvec3& p2 = g.positions[idx[2]];
+    const double b1 = fb1, b2 = fb2, b0 = 1.0 - b1 - b2;
+    const glm::dvec3 p = p0 + b1 * (p1 - p0) + b2 * (p2 - p0);
+    glm::dvec3 face = safe_unit(glm::cross(p1 - p0, p2 - p0), {0, 0, 1});
+    glm::dvec3 n = safe_unit(b0 * g.normals[idx[0]] + b1 * g.normals[idx[1]] + b2 * g.normals[idx[2]], face);
+    const glm::dvec3 v = safe_unit(sc.eye - p, face);
+    // Seen from behind, a surface shows its other side.
+    if (glm::dot(face, v) < 0) {
+      face = -face;
+      n = -n;
+    }
+    const uint32_t object = g.triangle_object[tri];
+    const PreparedMaterial& m = sc.materials[g.objects[object].material];
+    C kd = col(m.kd);
+    double w_scale = 1.0;
+    if constexpr ((F & kTextures) != 0) {
+      if (m.pattern) {
+        const glm::dvec2 uv = map_uv(m.pattern_map, p);
+        if constexpr (kColourPath) kd = kd * sample_rgb(*m.pattern, uv);
+        else kd = kd * sample(*m.pattern, uv, 0);
+      }
+      if (m.reflectivity) w_scale = sample(*m.reflectivity, map_uv(m.reflectivity_map, p), 0);
+    }
+    if constexpr ((F & kBump) != 0) {
+      if (m.bump) {
+        const UvFrame frame = map_uv_frame(m.bump_map, p);
+        n = bump_normal(n, frame, gradient(*m.bump, frame.uv) * m.bump_height);
+      }
+    }
+    if (normal_out) *normal_out = n;
+    C diffuse{0.0}, specular{0.0};
+    for (const PreparedLight& light : sc.lights) {
+      C ld{0.0}, ls{0.0};
+      const std::vector<LightSample>& samples = *light.samples;
+      bool per_sample = false;
+      if constexpr ((F & kShadows) != 0) {
+        per_sample = light.per_sample_test || (light.pattern && !light.pattern->covers(object));
+      }
+      for (size_t s = 0; s < samples.size(); ++s) {
+        const LightSample& smp = samples[s];
+        const Incidence in = incidence(smp, p);
+        if (!in.valid) continue;
+        const double n_dot_l = glm::dot(n, in.to_light);
+        if (!(n_dot_l > 0.0)) continue;
+        if constexpr ((F & kShadows) != 0) {
+          if (per_sample && light.polyhedra[s]->shadowed(p, tri)) continue;
+        }
+        const C intensity = col(smp.intensity);
+        ld += intensity * (in.falloff * n_dot_l);
+        if constexpr ((F & kSpecular) != 0) {
+          if (m.has_specular) {
+            double w;
+            if constexpr ((F & kSpecularCurve) != 0) w = specular_w(m.curve, n_dot_l);
+            else w = m.w_const;
+            if constexpr ((F & kTextures) != 0) w *= w_scale;
+            const glm::dvec3 r = 2.0 * n_dot_l * n - in.to_light;
+            ls += intensity * (in.falloff * w * cos_power(r, v, m.exponent));
+          }
+        }
+      }
+      if constexpr ((F & kShadows) != 0) {
+        double vis = 1.0;
+        if (light.map) vis = light.map->visibility(p, face);
+        else if (light.pattern && light.pattern->covers(object)) vis = light.pattern->visibility(object, p);
+        ld = ld * vis;
+        ls = ls * vis;
+      }
+      diffuse += ld;
+      specular += ls;
+    }
+    return kd * (col(sc.ambient) + diffuse) + specular;
+  }
+};
+
+// A shader result as a stored sample: NaN → 0, beyond float range → FLT_MAX; counted.
+inline float store(double v, size_t& replaced) {
+  if (v >= 0.0 && v < static_cast<double>(FLT_MAX)) return static_cast<float>(v);
+  ++replaced;
+  return v > 0.0 ? FLT_MAX : 0.0f;  // NaN and negatives (impossible by construction) become 0
+}
+
+template <typename C>
+void write_pixel(Frame<float>& out, int x, int y, const C& value, size_t& replaced) {
+  if (out.channels() == 3) {
+    if constexpr (std::is_same_v<C, Rgb>) {
+      for (int c = 0; c < 3; ++c) out.at(x, y, c) = store(value[c], replaced);
+    } else {
+      const float s = store(value, replaced);
+      for (int c = 0; c < 3; ++c) out.at(x, y, c) = s;
+    }
+  } else {
+    if constexpr (std::is_same_v<C, Rgb>) out.at(x, y) = store(luminance(value), replaced);
+    else out.at(x, y) = store(value, replaced);
   }
 }
-void non_negative(const std::string& path, double v) {
-  finite(path, v);
-  if (v < 0) bad(path, "must be >= 0");
+
+struct ShadeJob {
+  const Prepared* scene;
+  const VisibilityBuffer* vb;
+  Frame<float>* out;
+  int threads;
+};
+
+template <uint32_t F>
+size_t shade_frame(const ShadeJob& job) {
+  const VisibilityBuffer& vb = *job.vb;
+  constexpr int kRows = 8;
+  const int chunks = (vb.height + kRows - 1) / kRows;
+  std::vector<size_t> replaced(chunks, 0);
+  parallel_for(chunks, job.threads, [&](int c) {
+    const int y1 = std::min(vb.height, (c + 1) * kRows);
+    for (int y = c * kRows; y < y1; ++y) {
+      for (int x = 0; x < vb.width; ++x) {
+        const size_t i = vb.index(x, y);
+        const uint32_t tri = vb.triangle[i];
+        if (tri == kNoTriangle) continue;  // background: no light reaches the eye
+        write_pixel(*job.out, x, y, Kernel<F>::shade(*job.scene, tri, vb.b1[i], vb.b2[i], nullptr), replaced[c]);
+      }
+    }
+  });
+  size_t total = 0;
+  for (size_t r : replaced) total += r;
+  return total;
 }
+
+struct BlendJob {
+  const Prepared* scene;
+  const VisibilityBuffer* vb;
+  const RasterJob* raster;
+  Frame<float>* out;
+  glm::dvec3 right, up;
+};
+
+// The depth-sorted transparent pass: I = r·I_t + (1 − r)·I_b, back to front.
+template <uint32_t F>
+size_t blend_transparent(const BlendJob& job, size_t& fragments) {
+  Frame<float>& out = *job.out;
+  const Frame<float> behind = out;  // opaque image: what a shifted (refracted) path sees
+  size_t replaced = 0;
+  const Geometry& g = *job.scene->geometry;
+  for_each_fragment(*job.raster, out.width(), out.height(), [&](const Fragment& f) {
+    const size_t i = job.vb->index(f.x, f.y);
+    if (!(f.key > job.vb->depth[i])) return;  // hidden by an opaque surface
+    ++fragments;
+    glm::dvec3 n;
+    const auto it = Kernel<F>::shade(*job.scene, f.triangle, f.b1, f.b2, &n);
+    const PreparedMaterial& m = job.scene->materials[g.objects[g.triangle_object[f.triangle]].material];
+    int bx = f.x, by = f.y;
+    const Frame<float>* source = &out;
+    if (m.refraction_shift != 0.0) {
+      const double h = out.height();
+      bx = std::clamp(static_cast<int>(std::lround(f.x + m.refraction_shift * h * glm::dot(n, job.right))), 0, out.width() - 1);
+      by = std::clamp(static_cast<int>(std::lround(f.y - m.refraction_shift * h * glm::dot(n, job.up))), 0, out.height() - 1);
+      source = &behind;
+    }
+    for (int c = 0; c < out.channels(); ++c) {
+      double t;
+      if constexpr (std::is_same_v<std::decay_t<decltype(it)>, Rgb>) t = out.channels() == 3 ? it[c] : luminance(it);
+      else t = it;
+      const double b = source->at(bx, by, c);
+      out.at(f.x, f.y, c) = store(m.r * t + (1.0 - m.r) * b, replaced);
+    }
+  });
+  return replaced;
+}
+
+using ShadeFn = size_t (*)(const ShadeJob&);
+using BlendFn = size_t (*)(const BlendJob&, size_t&);
+
+template <size_t... I>
+constexpr std::array<ShadeFn, sizeof...(I)> shade_table(std::index_sequence<I...>) {
+  return {&shade_frame<static_cast<uint32_t>(I)>...};
+}
+template <size_t... I>
+constexpr std::array<BlendFn, sizeof...(I)> blend_table(std::index_sequence<I...>) {
+  return {&blend_transparent<static_cast<uint32_t>(I)>...};
+}
+// One kernel per subset of the kernel bits: 64 variants, chosen per frame.
+constexpr auto kShadeKernels = shade_table(std::make_index_sequence<kKernelBits + 1>{});
+constexpr auto kBlendKernels = blend_table(std::make_index_sequence<kKernelBits + 1>{});
+
+SpecularCurve as_table(const SpecularCurve& c) {
+  if (c.kind != SpecularCurve::Kind::kConstant) return c;
+  SpecularCurve t;
+  t.kind = SpecularCurve::Kind::kTable;
+  t.table = {{0.0, c.constant}, {90.0, c.constant}};
+  return t;
+}
+
 }  // namespace
 
-void validate(const Scene& s) {
-  const Camera& c = s.camera;
-  finite("$.camera.eye", c.eye);
-  finite("$.camera.target", c.target);
-  finite("$.camera.up", c.up);
-  if (glm::length(c.target - c.eye) == 0.0) bad("$.camera.target", "must differ from the eye");
-  if (glm::length(glm::cross(c.target - c.eye, c.up)) == 0.0) {
-    bad("$.camera.up", "must not be parallel to the viewing direction");
-  }
-  finite("$.camera.fov_y_degrees", c.fov_y_degrees);
-  if (c.fov_y_degrees <= 0 || c.fov_y_degrees >= 180) bad("$.camera.fov_y_degrees", "must be in (0, 180)");
-  finite("$.camera.near", c.near_plane);
-  finite("$.camera.far", c.far_plane);
-  if (!(c.near_plane > 0 && c.far_plane > c.near_plane)) {
-    bad("$.camera", "needs 0 < near < far");
-  }
-  non_negative("$.ambient", s.ambient);
-  if (s.materials.empty()) bad("$.materials", "needs at least one material");
-  for (size_t i = 0; i < s.materials.size(); ++i) {
-    const std::string p = "$.materials[" + std::to_string(i) + "]";
-    non_negative(p + ".kd", s.materials[i].kd);
-    non_negative(p + ".specular", s.materials[i].specular);
-    non_negative(p + ".exponent", s.materials[i].exponent);
-  }
-  for (size_t i = 0; i < s.lights.size(); ++i) {
-    const std::string p = "$.lights[" + std::to_string(i) + "]";
-    finite(p + ".position", s.lights[i].position);
-    non_negative(p + ".intensity", s.lights[i].intensity);
-    non_negative(p + ".d0", s.lights[i].d0);
-  }
-  auto material_ok = [&](const std::string& p, int m) {
-    if (m < 0 || m >= static_cast<int>(s.materials.size())) {
-      bad(p + ".material", "index " + std::to_string(m) + " names no material (there are " +
-                               std::to_string(s.materials.size()) + ")");
-    }
-  };
-  for (size_t i = 0; i < s.spheres.size(); ++i) {
-    const std::string p = "$.spheres[" + std::to_string(i) + "]";
-    finite(p + ".center", s.spheres[i].center);
-    finite(p + ".radius", s.spheres[i].radius);
-    if (s.spheres[i].radius <= 0) bad(p + ".radius", "must be > 0");
-    material_ok(p, s.spheres[i].material);
-  }
-  for (size_t i = 0; i < s.planes.size(); ++i) {
-    const std::string p = "$.planes[" + std::to_string(i) + "]";
-    finite(p + ".center", s.planes[i].center);
-    finite(p + ".normal", s.planes[i].normal);
-    if (glm::length(s.planes[i].normal) == 0.0) bad(p + ".normal", "must not be the zero vector");
-    finite(p + ".half_size", s.planes[i].half_size);
-    if (s.planes[i].half_size <= 0) bad(p + ".half_size", "must be > 0");
-    material_ok(p, s.planes[i].material);
-  }
+struct Renderer::Cache {
+  bool geometry_built = false;
+  Geometry geometry;
+  std::vector<uint32_t> opaque, transparent;
+  std::vector<std::vector<LightSample>> samples;                      // per light
+  std::vector<std::unique_ptr<ShadowMap>> maps;                       // per light
+  std::vector<std::vector<std::unique_ptr<ShadowPolyhedra>>> polys;   // per light, per sample
+  std::vector<std::unique_ptr<ShadowPattern>> patterns;               // per light
+  bool shadows_built = false;
+  Texture white = checker_texture("identity-white", 1, 1, 1.0f, 1.0f);
+  Texture flat = checker_texture("identity-flat", 1, 1, 0.0f, 0.0f);
+};
+
+Renderer::Renderer(Scene scene) : scene_(std::move(scene)), cache_(std::make_unique<Cache>()) { validate(scene_); }
+Renderer::~Renderer() = default;
+
+void Renderer::set_camera(const Camera& camera) {
+  Scene probe = scene_;
+  probe.camera = camera;
+  validate_camera(probe.camera);
+  scene_.camera = camera;
 }
 
-Frame<float> render(const Scene& scene, int width, int height) {
-  validate(scene);
-  Frame<float> frame(width, height, 1, 0.0f);
-  GBuffer g(width, height);
-  rasterize(scene_meshes(scene, height), view_projection(scene.camera, width, height), g);
-  for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x) {
-      const size_t i = g.index(x, y);
-      if (g.material[i] < 0) continue;  // background: no light reaches the eye
-      SurfacePoint p{g.position[i], g.normal[i]};
-      const double len = glm::length(p.normal);
-      p.normal = len > 0 ? p.normal / len : glm::dvec3(0, 1, 0);
-      // Seen from behind, a surface shows its other side.
-      if (glm::dot(p.normal, scene.camera.eye - p.position) < 0) p.normal = -p.normal;
-      const double v = intensity(scene.materials[g.material[i]], scene.lights, scene.ambient, p,
-                                 scene.camera.eye);
-      frame.at(x, y) = static_cast<float>(v);
+Frame<float> Renderer::render(int width, int height, const RenderOptions& options, RenderStats* stats_out) {
+  check_frame_size(width, height, options.colour ? 3 : 1, "render size");
+  RenderStats stats;
+  const int threads = options.threads > 0 ? options.threads
+                                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const uint32_t features = scene_features(scene_);
+  const uint32_t active = options.force_all_features ? kAllFeatures : features;
+  stats.features = features;
+  stats.kernel = active & kKernelBits;
+  Cache& c = *cache_;
+  auto stage = [&](const char* name, bool ran, double ms, std::string note) {
+    stats.stages.push_back({name, ran, ms, std::move(note)});
+  };
+
+  // Geometry: once per Renderer.
+  {
+    const auto t = Clock::now();
+    if (!c.geometry_built) {
+      c.geometry = build_geometry(scene_);
+      for (uint32_t i = 0; i < c.geometry.triangle_count(); ++i) {
+        (c.geometry.objects[c.geometry.triangle_object[i]].transparent ? c.transparent : c.opaque).push_back(i);
+      }
+      c.geometry_built = true;
+      stage("geometry", true, ms_since(t), std::to_string(c.geometry.triangle_count()) + " triangles");
+    } else {
+      stage("geometry", false, 0.0, "reused from an earlier frame");
     }
   }
+  const Geometry& g = c.geometry;
+  stats.triangles = g.triangle_count();
+
+  // View-independent shadow data: once per Renderer, reused by every frame.
+  {
+    const bool any = (features & kShadows) != 0;
+    double t_map = 0, t_poly = 0, t_pattern = 0;
+    const bool first = !c.shadows_built;
+    if (!c.shadows_built) {
+      const size_t nl = scene_.lights.size();
+      c.samples.resize(nl);
+      c.maps.resize(nl);
+      c.polys.resize(nl);
+      c.patterns.resize(nl);
+      for (size_t l = 0; l < nl; ++l) {
+        const Light& light = scene_.lights[l];
+        c.samples[l] = light_samples(light);
+        if (light.shadow == ShadowKind::kMap) {
+          const auto t = Clock::now();
+          c.maps[l] = std::make_unique<ShadowMap>(g, c.opaque, c.samples[l][0], light.shadow_map_size,
+                                                  light.shadow_bias, threads);
+          t_map += ms_since(t);
+        } else if (light.shadow == ShadowKind::kPolyhedra || light.shadow == ShadowKind::kPattern) {
+          const auto t = Clock::now();
+          for (const LightSample& s : c.samples[l]) c.polys[l].push_back(std::make_unique<ShadowPolyhedra>(g, c.opaque, s));
+          t_poly += ms_since(t);
+          if (light.shadow == ShadowKind::kPattern) {
+            const auto tp = Clock::now();
+            std::vector<const ShadowPolyhedra*> per_sample;
+            for (const auto& p : c.polys[l]) per_sample.push_back(p.get());
+            c.patterns[l] = std::make_unique<ShadowPattern>(scene_, g, per_sample, light.pattern_size, threads);
+            t_pattern += ms_since(tp);
+          }
+        }
+      }
+      c.shadows_built = true;
+    }
+    auto shadow_stage = [&](const char* name, uint32_t bit, double ms, const char* what) {
+      if (!(features & bit)) stage(name, false, 0.0, std::string("no light uses ") + what);
+      else if (first) stage(name, true, ms, "built once; valid for every viewpoint");
+      else stage(name, false, 0.0, "reused from an earlier frame (lights and objects unchanged)");
+    };
+    (void)any;
+    shadow_stage("shadow_maps", kShadowMaps, t_map, "shadow maps");
+    shadow_stage("shadow_polyhedra", kShadowPolyhedra | kShadowPatterns, t_poly, "shadow polyhedra");
+    shadow_stage("shadow_patterns", kShadowPatterns, t_pattern, "shadow patterns");
+  }
+
+  // Prepare per-frame constants.
+  Prepared sc;
+  sc.geometry = &g;
+  sc.ambient = scene_.ambient;
+  sc.eye = scene_.camera.eye;
+  const bool forced = options.force_all_features;
+  for (const Material& m : scene_.materials) {
+    PreparedMaterial p;
+    p.kd = m.kd;
+    p.curve = forced ? as_table(m.specular) : m.specular;
+    p.w_const = m.specular.constant;
+    p.exponent = m.exponent;
+    p.has_specular = forced || m.specular.kind != SpecularCurve::Kind::kConstant || m.specular.constant != 0.0;
+    auto bind = [&](const TextureRef& ref, const Texture*& tex, MappingBasis& basis, const Texture& identity) {
+      if (ref.used()) {
+        tex = &scene_.textures[ref.texture];
+        basis = prepare_mapping(ref.mapping);
+      } else if (forced) {
+        tex = &identity;
+        basis = prepare_mapping(Mapping{});
+      }
+    };
+    bind(m.pattern, p.pattern, p.pattern_map, c.white);
+    bind(m.reflectivity, p.reflectivity, p.reflectivity_map, c.white);
+    if (m.bump_height != 0.0 || forced) bind(m.bump, p.bump, p.bump_map, c.flat);
+    p.bump_height = m.bump_height;
+    p.r = m.transparent ? m.r : 1.0;
+    p.refraction_shift = m.transparent ? m.refraction_shift : 0.0;
+    sc.materials.push_back(p);
+  }
+  for (size_t l = 0; l < scene_.lights.size(); ++l) {
+    PreparedLight p;
+    p.samples = &c.samples[l];
+    p.map = c.maps[l].get();
+    p.pattern = c.patterns[l].get();
+    for (const auto& poly : c.polys[l]) p.polyhedra.push_back(poly.get());
+    p.per_sample_test = scene_.lights[l].shadow == ShadowKind::kPolyhedra;
+    sc.lights.push_back(std::move(p));
+  }
+
+  // Visibility.
+  Frame<float> frame(width, height, options.colour ? 3 : 1, 0.0f);
+  VisibilityBuffer vb;
+  RasterJob job;
+  job.geometry = &g;
+  job.view_projection = view_projection(scene_.camera, width, height);
+  job.projection = Projection::kPerspective;
+  job.min_key = far_key(scene_.camera);
+  job.cull_back_faces = true;
+  job.threads = threads;
+  {
+    const auto t = Clock::now();
+    vb.reset(width, height);
+    job.triangles = &c.opaque;
+    rasterize(job, vb);
+    stage("raster", true, ms_since(t), "tiled z-buffer, " + std::to_string(threads) + " threads");
+  }
+  // Shading.
+  {
+    const auto t = Clock::now();
+    ShadeJob sj{&sc, &vb, &frame, threads};
+    stats.replaced_nonfinite += kShadeKernels[stats.kernel](sj);
+    for (uint32_t tri : vb.triangle) stats.shaded_pixels += tri != kNoTriangle;
+    std::string note = "kernel:";
+    for (const std::string& n : feature_names(stats.kernel)) note += " " + n;
+    if (stats.kernel == 0) note += " ambient+diffuse only";
+    stage("shade", true, ms_since(t), note);
+  }
+  // Transparency.
+  if ((active & kTransparency) != 0) {
+    const auto t = Clock::now();
+    // Depth sort: farthest first, by the triangle's farthest vertex from the eye.
+    std::vector<std::pair<double, uint32_t>> order;
+    order.reserve(c.transparent.size());
+    for (uint32_t tri : c.transparent) {
+      double d = 0;
+      for (int k = 0; k < 3; ++k) {
+        const glm::dvec3 q = g.positions[g.indices[3 * static_cast<size_t>(tri) + k]] - scene_.camera.eye;
+        d += glm::dot(q, q);
+      }
+      order.push_back({d, tri});
+    }
+    std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    std::vector<uint32_t> sorted;
+    sorted.reserve(order.size());
+    for (const auto& o : order) sorted.push_back(o.second);
+    RasterJob tj = job;
+    tj.triangles = &sorted;
+    tj.cull_back_faces = false;  // both walls of a glass solid transmit
+    tj.threads = 1;
+    const glm::dvec3 forward = glm::normalize(scene_.camera.target - scene_.camera.eye);
+    const glm::dvec3 right = glm::normalize(glm::cross(forward, scene_.camera.up));
+    const glm::dvec3 up = glm::cross(right, forward);
+    BlendJob bj{&sc, &vb, &tj, &frame, right, up};
+    stats.replaced_nonfinite += kBlendKernels[stats.kernel](bj, stats.transparent_fragments);
+    stage("transparency", true, ms_since(t),
+          std::to_string(sorted.size()) + " triangles depth-sorted, " +
+              std::to_string(stats.transparent_fragments) + " fragments blended");
+  } else {
+    stage("transparency", false, 0.0, "no transparent material");
+  }
+  if (stats_out) *stats_out = std::move(stats);
   return frame;
 }
+
+Frame<float> render(const Scene& scene, int width, int height, const RenderOptions& options, RenderStats* stats) {
+  Renderer r(scene);
+  return r.render(width, height, options, stats);
+}
+
+Frame<float> render(const Scene& scene, int width, int height) { return render(scene, width, height, {}, nullptr); }
 
 }  // namespace phosphor::shade

@@ -9,48 +9,141 @@
 namespace phosphor::shade {
 namespace {
 
-// Identity view-projection: NDC = world x,y in [-1,1], depth z mapped to [0,1].
-Mesh quad(double z, int material, double x0, double x1) {
+// Orthographic identity view: NDC = world x, y in [-1, 1]; nearness = (1 − z)/2.
+Mesh quad(double z, double x0, double x1) {
   Mesh m;
-  m.material = material;
   m.positions = {{x0, -1, z}, {x1, -1, z}, {x1, 1, z}, {x0, 1, z}};
   m.normals.assign(4, {0, 0, 1});
   m.indices = {0, 1, 2, 0, 2, 3};
   return m;
 }
 
+std::vector<uint32_t> all_triangles(const Geometry& g) {
+  std::vector<uint32_t> t(g.triangle_count());
+  for (uint32_t i = 0; i < t.size(); ++i) t[i] = i;
+  return t;
+}
+
+VisibilityBuffer draw(const Geometry& g, int w, int h, int threads = 1, bool cull = false,
+                      Projection proj = Projection::kOrthographic, glm::dmat4 vp = glm::dmat4(1.0)) {
+  const std::vector<uint32_t> tris = all_triangles(g);
+  RasterJob job;
+  job.geometry = &g;
+  job.triangles = &tris;
+  job.view_projection = vp;
+  job.projection = proj;
+  job.threads = threads;
+  job.cull_back_faces = cull;
+  VisibilityBuffer vb;
+  vb.reset(w, h);
+  rasterize(job, vb);
+  return vb;
+}
+
 TEST(Raster, NearerSurfaceWinsRegardlessOfDrawOrder) {
   for (bool near_first : {false, true}) {
-    GBuffer g(8, 8);
-    std::vector<Mesh> meshes{quad(0.5, 1, -1, 1), quad(-0.5, 2, -1, 0)};
+    std::vector<Mesh> meshes{quad(0.5, -1, 1), quad(-0.5, -1, 0)};
     if (near_first) std::swap(meshes[0], meshes[1]);
-    rasterize(meshes, glm::dmat4(1.0), g);
-    EXPECT_EQ(g.material[g.index(1, 4)], 2) << "left half: the nearer quad";
-    EXPECT_EQ(g.material[g.index(6, 4)], 1) << "right half: only the far quad";
-    EXPECT_NEAR(g.depth[g.index(1, 4)], 0.25, 1e-6);
+    const Geometry g = geometry_of(meshes);
+    const VisibilityBuffer vb = draw(g, 8, 8);
+    const uint32_t near_object = near_first ? 0 : 1;
+    EXPECT_EQ(g.triangle_object[vb.triangle[vb.index(1, 4)]], near_object) << "left half: the nearer quad";
+    EXPECT_EQ(g.triangle_object[vb.triangle[vb.index(6, 4)]], 1 - near_object) << "right half: only the far quad";
+    EXPECT_NEAR(vb.depth[vb.index(1, 4)], 0.75, 1e-6);
   }
 }
 
 TEST(Raster, SharedEdgesAreFilledExactlyOnce) {
   // The two triangles of a full-screen quad share its diagonal, which passes exactly
-  // through the centres (i+0.5, i+0.5). Drawn apart, every pixel is covered by exactly one.
-  Mesh q = quad(0.0, 1, -1, 1);
-  Mesh a = q, b = q;
+  // through pixel centres. Drawn apart, every pixel is covered by exactly one.
+  Mesh a = quad(0.0, -1, 1), b = a;
   a.indices = {0, 1, 2};
   b.indices = {0, 2, 3};
-  GBuffer ga(16, 16), gb(16, 16);
-  rasterize({a}, glm::dmat4(1.0), ga);
-  rasterize({b}, glm::dmat4(1.0), gb);
+  const VisibilityBuffer va = draw(geometry_of({a}), 16, 16), vb = draw(geometry_of({b}), 16, 16);
   int diagonal_owned = 0;
   for (int y = 0; y < 16; ++y) {
     for (int x = 0; x < 16; ++x) {
-      const bool in_a = ga.material[ga.index(x, y)] >= 0;
-      const bool in_b = gb.material[gb.index(x, y)] >= 0;
+      const bool in_a = va.triangle[va.index(x, y)] != kNoTriangle;
+      const bool in_b = vb.triangle[vb.index(x, y)] != kNoTriangle;
       ASSERT_NE(in_a, in_b) << "pixel " << x << "," << y << " covered " << (in_a + in_b) << " times";
       diagonal_owned += (x + y == 15) && in_a;
     }
   }
   EXPECT_TRUE(diagonal_owned == 0 || diagonal_owned == 16) << "one triangle owns the whole shared edge";
+}
+
+TEST(Raster, TopLeftRuleOwnsTopAndLeftEdges) {
+  // A quad covering exactly pixel columns 2..5 and rows 2..5 of an 8×8 frame, with edges
+  // through pixel centres' neighbours: x in [2, 6) px → NDC [-0.5, 0.5].
+  Mesh m = quad(0.0, -0.5 + 1.0 / 8, 0.5 + 1.0 / 8);  // edges through centres of columns 2 and 6
+  m.positions = {{-0.375, -0.375, 0}, {0.625, -0.375, 0}, {0.625, 0.625, 0}, {-0.375, 0.625, 0}};
+  const VisibilityBuffer vb = draw(geometry_of({m}), 8, 8);
+  // x edges at px 2.5 and 6.5 (centres of columns 2 and 6); y edges at px 1.5 and 5.5 (rows 1 and 5).
+  EXPECT_NE(vb.triangle[vb.index(2, 3)], kNoTriangle) << "left edge is owned";
+  EXPECT_EQ(vb.triangle[vb.index(6, 3)], kNoTriangle) << "right edge is not";
+  EXPECT_NE(vb.triangle[vb.index(3, 1)], kNoTriangle) << "top edge is owned";
+  EXPECT_EQ(vb.triangle[vb.index(3, 5)], kNoTriangle) << "bottom edge is not";
+}
+
+TEST(Raster, ThreadCountDoesNotChangeTheResult) {
+  Scene s = default_scene();
+  const Geometry g = build_geometry(s);
+  const glm::dmat4 vp = view_projection(s.camera, 300, 200);
+  const VisibilityBuffer one = draw(g, 300, 200, 1, true, Projection::kPerspective, vp);
+  const VisibilityBuffer two = draw(g, 300, 200, 2, true, Projection::kPerspective, vp);
+  EXPECT_EQ(one.triangle, two.triangle);
+  EXPECT_EQ(one.depth, two.depth);
+  EXPECT_EQ(one.b1, two.b1);
+}
+
+TEST(Raster, BarycentricsAreInsideTheTriangle) {
+  Scene s = default_scene();
+  const Geometry g = build_geometry(s);
+  const VisibilityBuffer vb = draw(g, 160, 120, 2, true, Projection::kPerspective, view_projection(s.camera, 160, 120));
+  int covered = 0;
+  for (size_t i = 0; i < vb.triangle.size(); ++i) {
+    if (vb.triangle[i] == kNoTriangle) continue;
+    ++covered;
+    ASSERT_GE(vb.b1[i], -1e-3f);
+    ASSERT_GE(vb.b2[i], -1e-3f);
+    ASSERT_LE(vb.b1[i] + vb.b2[i], 1.0f + 1e-3f);
+  }
+  EXPECT_GT(covered, 160 * 120 / 2);
+}
+
+TEST(Raster, ClosedBackFacesAreCulledOpenOnesKept) {
+  Scene s;
+  s.camera.eye = {0, 0, 3};
+  s.camera.target = {0, 0, 0};
+  const glm::dmat4 vp = view_projection(s.camera, 32, 32);
+  const Geometry g = geometry_of({tessellate(Sphere{{0, 0, 0}, 0.5, 0, 200})});
+  const VisibilityBuffer culled = draw(g, 32, 32, 1, true, Projection::kPerspective, vp);
+  const VisibilityBuffer kept = draw(g, 32, 32, 1, false, Projection::kPerspective, vp);
+  ASSERT_NE(culled.triangle[culled.index(16, 16)], kNoTriangle) << "front faces survive culling";
+  EXPECT_EQ(culled.depth[culled.index(16, 16)], kept.depth[kept.index(16, 16)]) << "the nearest surface is a front face";
+  int drawn_culled = 0, drawn_kept = 0;
+  const std::vector<uint32_t> tris = all_triangles(g);
+  RasterJob job;
+  job.geometry = &g;
+  job.triangles = &tris;
+  job.view_projection = vp;
+  for (bool cull : {true, false}) {
+    job.cull_back_faces = cull;
+    for_each_fragment(job, 32, 32, [&](const Fragment&) { ++(cull ? drawn_culled : drawn_kept); });
+  }
+  EXPECT_LT(drawn_culled * 1.8, drawn_kept) << "about half the fragments (the far side) are culled";
+}
+
+TEST(Raster, TrianglesThroughTheEyePlaneAreClipped) {
+  // A floor running from behind the camera to the horizon: must draw the visible part only.
+  Scene s;
+  s.camera.eye = {0, 1, 0};
+  s.camera.target = {0, 1, -1};
+  Mesh floor = tessellate(Plane{{0, 0, 0}, {0, 1, 0}, 50.0, 0});
+  const Geometry g = geometry_of({floor});
+  const VisibilityBuffer vb = draw(g, 64, 48, 1, false, Projection::kPerspective, view_projection(s.camera, 64, 48));
+  EXPECT_EQ(vb.triangle[vb.index(32, 5)], kNoTriangle) << "sky";
+  EXPECT_NE(vb.triangle[vb.index(32, 45)], kNoTriangle) << "floor just below the eye";
 }
 
 TEST(Render, DefaultSceneLitSphereOverDarkBackground) {

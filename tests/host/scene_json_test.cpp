@@ -18,7 +18,7 @@ TEST(SceneJson, ParsesEveryField) {
   })", "test.json");
   EXPECT_EQ(s.camera.eye, glm::dvec3(0, 2, 5));
   EXPECT_EQ(s.camera.near_plane, 0.5);
-  EXPECT_EQ(s.ambient, 0.2);
+  EXPECT_EQ(s.ambient, Rgb{0.2});
   ASSERT_EQ(s.materials.size(), 1u);
   EXPECT_EQ(s.materials[0].exponent, 64);
   ASSERT_EQ(s.lights.size(), 1u);

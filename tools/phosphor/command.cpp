@@ -83,7 +83,7 @@ void print_stages(const PipelineResult& r) {
   for (const auto& s : r.stages) {
     if (s.ran) {
       std::printf("%-10s %10.2f  %s\n", s.name.c_str(), s.milliseconds, s.note.c_str());
-      total += s.milliseconds;
+      if (s.name.find('.') == std::string::npos) total += s.milliseconds;  // "shade.raster" is inside "shade"
     } else {
       std::printf("%-10s %10s  %s\n", s.name.c_str(), "skipped", s.note.c_str());
     }

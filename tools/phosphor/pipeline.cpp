@@ -142,8 +142,14 @@ PipelineResult run_pipeline(const PipelineInput& in, const PipelineOptions& o) {
   Frame<float> linear;
   if (in.scene) {
     StageTimer t(r.stages, "shade");
-    linear = shade::render(*in.scene, scene_w, scene_h);
-    t.done("z-buffer raster, ambient + diffuse + specular");
+    shade::RenderStats stats;
+    linear = shade::render(*in.scene, scene_w, scene_h, {}, &stats);
+    std::string used, unused;
+    for (const auto& f : shade::feature_names(stats.features)) used += " " + f;
+    for (const auto& f : shade::feature_names(shade::kAllFeatures & ~stats.features)) unused += " " + f;
+    t.done("features:" + (used.empty() ? std::string(" none") : used) + "; skipped:" + unused);
+    // The renderer's own steps, each run or skipped with its reason.
+    for (const auto& s : stats.stages) r.stages.push_back({"shade." + s.name, s.ran, s.milliseconds, s.note});
     skipped(r.stages, "load", "input is a scene");
   } else {
     skipped(r.stages, "shade", "input is an image");
