@@ -27,6 +27,7 @@ add_subdirectory(tools/phosphor)
 
 if(PHOSPHOR_BUILD_TESTS)
   enable_testing()
+  add_subdirectory(testing)
   add_subdirectory(tests)
 endif()
 if(PHOSPHOR_BUILD_BENCH)
