@@ -2,9 +2,12 @@ add_library(phosphor_sim
   display_model.cpp
   screen.cpp
   usb/usb_device.cpp
+  usb/fault_injector.cpp
+  gud/gud_display.cpp
+  bridge/in_process_link.cpp
 )
 add_library(phosphor::sim ALIAS phosphor_sim)
-target_link_libraries(phosphor_sim PUBLIC phosphor::driver phosphor::io)
+target_link_libraries(phosphor_sim PUBLIC phosphor::driver phosphor::io PRIVATE PkgConfig::LZ4)
 phosphor_target_defaults(phosphor_sim)
 
 add_subdirectory(bridge)

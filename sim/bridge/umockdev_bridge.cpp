@@ -440,6 +440,13 @@ UrbCounters UmockdevBridge::counters(const std::string& devnode) const {
   return it == impl_->slots.end() ? UrbCounters{} : it->second->counters;
 }
 
+std::string UmockdevBridge::root_dir() const {
+  gchar* dir = umockdev_testbed_get_root_dir(impl_->testbed);
+  std::string out = dir ? dir : "";
+  g_free(dir);
+  return out;
+}
+
 std::mutex& UmockdevBridge::device_mutex() { return impl_->mutex; }
 
 }  // namespace phosphor::sim::bridge

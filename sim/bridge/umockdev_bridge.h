@@ -54,6 +54,9 @@ class UmockdevBridge {
   std::string kernel_driver(const std::string& devnode) const;
   UrbCounters counters(const std::string& devnode) const;
 
+  // The testbed's root ($UMOCKDEV_DIR): emulated /sys and /dev live below it.
+  std::string root_dir() const;
+
   // Held while the bridge calls a device; take it to read device state from a test thread.
   std::mutex& device_mutex();
 
