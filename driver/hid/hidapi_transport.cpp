@@ -131,6 +131,7 @@ std::unique_ptr<HidapiTransport> HidapiTransport::open(const std::string& reques
     throw Error(e.code(), where + e.what());
   }
 
+  t->device_->usb->close();
   t->device_->hid = hid_open_path(t->path_.c_str());
   if (!t->device_->hid) {
     throw Error(ErrorCode::kIo, where + "hid_open_path failed (hidapi: \"" + utf8(hid_error(nullptr)) +

@@ -9,8 +9,8 @@
 //
 // Errors: hidapi-libusb 0.13 returns only -1 and its hid_error() text is a placeholder
 // ("hid_error is not implemented yet"); phosphor quotes it and adds what it can establish
-// itself: a short transfer from the returned length, a disconnect from a device-level
-// GET_STATUS, a timeout from the elapsed time against hidapi's fixed 1000 ms.
+// itself: a short transfer from the returned length, a disconnect from the device's
+// sysfs node having gone, a timeout from the elapsed time against hidapi's fixed 1000 ms.
 #pragma once
 
 #include <cstdint>

@@ -2,6 +2,8 @@
 
 #include <libusb.h>
 
+#include <sys/stat.h>
+
 #include <cstdio>
 
 #include "driver/error.h"
@@ -81,6 +83,7 @@ std::unique_ptr<UsbHidInterface> UsbHidInterface::open(const std::string& path, 
         continue;
       }
       found = libusb_ref_device(list[i]);
+      self->sysfs_name_ = path.substr(0, path.find(':'));
       self->interface_ = alt.bInterfaceNumber;
       // The HID class descriptor (HID 1.11 §6.2.1) sits in the interface's extra bytes;
       // walk them with every length checked.
@@ -137,6 +140,7 @@ UsbHidInterface::~UsbHidInterface() = default;
 
 std::vector<uint8_t> UsbHidInterface::read_report_descriptor() {
   const std::string where = "interface " + std::to_string(interface_);
+  if (!handles_) throw Error(ErrorCode::kInternal, "HID " + where + ": report descriptor read after close()");
   if (kernel_driver_bound_) {
     throw Error(ErrorCode::kBusy, "HID " + where + " is bound to a kernel driver; phosphor reads its report "
                                   "descriptor only when asked to use the device (--to hid:PATH)");
@@ -170,11 +174,11 @@ std::vector<uint8_t> UsbHidInterface::read_report_descriptor() {
   return bytes;
 }
 
-bool UsbHidInterface::attached() {
-  uint8_t status[2];
-  const int rc = libusb_control_transfer(handles_->device, LIBUSB_ENDPOINT_IN, LIBUSB_REQUEST_GET_STATUS, 0, 0,
-                                         status, sizeof status, 200);
-  return rc != LIBUSB_ERROR_NO_DEVICE;
+void UsbHidInterface::close() { handles_.reset(); }
+
+bool UsbHidInterface::attached() const {
+  struct stat st;
+  return ::stat(("/sys/bus/usb/devices/" + sysfs_name_).c_str(), &st) == 0;
 }
 
 }  // namespace phosphor::hid

@@ -30,8 +30,13 @@ class UsbHidInterface {
   // kMaxReportDescriptorBytes. Throws Error(kProtocol/kLimit/kIo...) naming the problem.
   std::vector<uint8_t> read_report_descriptor();
 
-  // False once the device is gone (a GET_STATUS to the device answers "no device").
-  bool attached();
+  // Closes the libusb handle and context. Call it before another library (hidapi)
+  // opens the device: the rest of the transport's I/O goes through that library alone.
+  void close();
+
+  // False once the device has left the bus: its sysfs node (/sys/bus/usb/devices/1-2)
+  // is gone. Needs no open handle, so it never competes with hidapi's transfers.
+  bool attached() const;
 
   // Whether a kernel driver was bound to the interface when we opened it (and left
   // bound because detaching was not requested).
@@ -44,6 +49,7 @@ class UsbHidInterface {
   struct Handles;
   std::unique_ptr<Handles> handles_;
   int interface_ = 0;
+  std::string sysfs_name_;  // "1-2.3": bus and port chain
   uint16_t declared_descriptor_length_ = 0;
   bool has_hid_descriptor_ = false;
   bool kernel_driver_bound_ = false;
