@@ -1,14 +1,17 @@
 add_library(phosphor_quantize
+  blue_noise.cpp
   cells.cpp
+  dbs.cpp
   error_diffusion.cpp
   level_map.cpp
   ordered.cpp
   quantizer.cpp
   random_dither.cpp
+  variable_diffusion.cpp
 )
 add_library(phosphor::quantize ALIAS phosphor_quantize)
 find_package(Threads REQUIRED)
-target_link_libraries(phosphor_quantize PUBLIC phosphor::driver PRIVATE Threads::Threads)
+target_link_libraries(phosphor_quantize PUBLIC phosphor::driver phosphor::metrics PRIVATE Threads::Threads)
 phosphor_target_defaults(phosphor_quantize)
 # The quantizer's inner loops are where the time goes: let the compiler unroll and
 # vectorise them even in RelWithDebInfo (-O2) builds.

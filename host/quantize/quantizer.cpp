@@ -4,10 +4,13 @@
 #include <memory>
 
 #include "driver/error.h"
+#include "host/quantize/blue_noise.h"
 #include "host/quantize/cells.h"
+#include "host/quantize/dbs.h"
 #include "host/quantize/error_diffusion.h"
 #include "host/quantize/ordered.h"
 #include "host/quantize/random_dither.h"
+#include "host/quantize/variable_diffusion.h"
 
 namespace phosphor::quantize {
 
@@ -122,8 +125,39 @@ std::vector<Method> make_methods() {
                 "ordered dither, " + std::to_string(n) + "x" + std::to_string(n) + " clustered-dot screen",
                 clustered_dot_matrix(n));
   }
+  all.push_back(Method{"bluenoise",
+                       "ordered dither with a 64x64 void-and-cluster blue-noise mask (sigma 1.5) generated here",
+                       [](const Frame<float>& f, const LevelTable& l, const Options&) {
+                         return ordered_dither(f, l, blue_noise_64());
+                       },
+                       "ordered"});
   add_cells(all);
   add_diffusion(all);
+  all.push_back(Method{"ostromoukhov", "Ostromoukhov variable-coefficient error diffusion (SIGGRAPH 2001), serpentine",
+                       [](const Frame<float>& f, const LevelTable& l, const Options& o) {
+                         return variable_diffusion(f, l, VariableDiffusion::kOstromoukhov, o.seed);
+                       },
+                       "variable-diffusion"});
+  Method zhoufang{"zhoufang",
+                  "Zhou-Fang threshold-modulated variable-coefficient error diffusion (SIGGRAPH 2003), serpentine, seeded",
+                  [](const Frame<float>& f, const LevelTable& l, const Options& o) {
+                    return variable_diffusion(f, l, VariableDiffusion::kZhouFang, o.seed);
+                  },
+                  "variable-diffusion"};
+  zhoufang.seeded = true;
+  all.push_back(std::move(zhoufang));
+  Method dbs{"dbs",
+             "direct binary search, Nasanen HVS at S = 3000, toggle + swap, from the blue-noise screen "
+             "(quality reference; dbs_passes / time budget)",
+             [](const Frame<float>& f, const LevelTable& l, const Options& o) {
+               DbsOptions d;
+               d.max_passes = o.dbs_passes;
+               d.budget_ms = o.dbs_budget_ms;
+               return direct_binary_search(f, l, d);
+             },
+             "dbs"};
+  dbs.knob = "dbs_passes";
+  all.push_back(std::move(dbs));
   return all;
 }
 

@@ -2,3 +2,13 @@ phosphor_test(cli_test SOURCES demo_test.cpp presets_test.cpp
   LIBS phosphor::io phosphor::driver phosphor::sim nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_test PRIVATE PHOSPHOR_BIN="$<TARGET_FILE:phosphor>")
 add_dependencies(cli_test phosphor)
+phosphor_test(report_runner_test SOURCES report_runner_test.cpp
+  LIBS phosphor::cli nlohmann_json::nlohmann_json)
+phosphor_test(report_cli_test SOURCES report_test.cpp
+  LIBS phosphor::io phosphor::quantize nlohmann_json::nlohmann_json)
+target_compile_definitions(report_cli_test PRIVATE PHOSPHOR_BIN="$<TARGET_FILE:phosphor>")
+add_dependencies(report_cli_test phosphor)
+phosphor_test(quantize_pipeline_test SOURCES quantize_pipeline_test.cpp
+  LIBS phosphor::cli phosphor::io nlohmann_json::nlohmann_json)
+target_compile_definitions(quantize_pipeline_test PRIVATE PHOSPHOR_BIN="$<TARGET_FILE:phosphor>")
+add_dependencies(quantize_pipeline_test phosphor)

@@ -73,6 +73,9 @@ TEST(Registry, DitheringMethodsKeepTheMeanInLinearLight) {
       // means between two levels: within half of one of those steps (n >= 2).
       double tolerance = gap / 1024 + 1e-4;
       if (m.family == "cell" || m.family == "ordered") tolerance = 0.5 * gap / 4;
+      // DBS minimises perceived error, not the mean; on this 32-pixel-wide strip the
+      // zero-error margin beside the image lets it drift by about a thousandth.
+      if (m.family == "dbs") tolerance = 2e-3;
       if (m.family == "random") tolerance = 4 * gap * 0.5 / std::sqrt(32.0 * 1024.0);  // 4 sigma
       EXPECT_NEAR(displayed_mean(out, t), v, tolerance) << m.name << " v=" << v;
     }

@@ -191,9 +191,8 @@ PipelineResult run_pipeline(const PipelineInput& in, const PipelineOptions& o) {
   }
   {
     StageTimer t(r.stages, "metrics");
-    r.figures.push_back(metrics::tone_bias(linear, luminance, d.levels));
-    r.figures.push_back(metrics::gaussian_psnr(linear, luminance, d.levels, 1.0));
-    t.done();
+    r.figures = metrics::all_figures(linear, luminance, d.levels, metrics::ViewingCondition{});
+    t.done("HVS-PSNR, Gaussian PSNR, tone bias, SSIM(HVS); linear light");
   }
   {
     StageTimer t(r.stages, "write");

@@ -1,0 +1,117 @@
+// Every quantizer method through the whole pipeline on every display preset, and the
+// `phosphor quantize` command's --size flag and report.json figures.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "driver/presets.h"
+#include "io/image_io.h"
+#include "tools/phosphor/pipeline.h"
+
+namespace phosphor::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+class QuantizePipeline : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("phosphor_qp_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    Frame<uint8_t> image(40, 24, 1);
+    for (int y = 0; y < 24; ++y) {
+      for (int x = 0; x < 40; ++x) image.at(x, y) = static_cast<uint8_t>((x * 255 / 39 + y * 3) % 256);
+    }
+    image_ = (dir_ / "ramp.png").string();
+    write_png(image_, image);
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+  fs::path dir_;
+  std::string image_;
+};
+
+TEST_F(QuantizePipeline, EveryMethodRunsOnEveryPreset) {
+  for (const DisplaySpec& preset : display_presets()) {
+    for (const auto& m : quantize::methods()) {
+      PipelineOptions o;
+      o.display = preset;
+      o.display.width = 40;  // a multiple of 8 for paged layouts; 24 rows likewise
+      o.display.height = 24;
+      o.display.layout.pitch_bytes = 0;
+      o.method = m.name;
+      o.quantize.dbs_passes = 1;
+      o.out_dir = (dir_ / "out").string();
+      PipelineInput in;
+      in.image_path = image_;
+      in.source_name = image_;
+      const PipelineResult r = run_pipeline(in, o);
+      ASSERT_EQ(r.figures.size(), 4u) << preset.name << " " << m.name;
+      for (const auto& f : r.figures) EXPECT_FALSE(std::isnan(f.value)) << preset.name << " " << m.name << " " << f.name;
+      const RawImage levels = read_pnm((dir_ / "out" / "levels.pgm").string());
+      ASSERT_EQ(levels.samples.width(), 40) << preset.name << " " << m.name;
+      ASSERT_EQ(levels.samples.height(), 24) << preset.name << " " << m.name;
+    }
+  }
+}
+
+struct RunResult {
+  int exit_code;
+  std::string output;
+};
+
+RunResult run(const std::string& args) {
+  const std::string cmd = std::string(PHOSPHOR_BIN) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return {-1, "popen failed"};
+  std::string out;
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+TEST_F(QuantizePipeline, SizeFlagQuantizesAtTheImagesOwnSizeAndReportsEveryFigure) {
+  const std::string out = (dir_ / "q").string();
+  const RunResult r = run("quantize " + image_ + " --display epd4-800x480 --method fs --size 40x24 --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("decoded to linear light"), std::string::npos) << r.output;
+  const RawImage levels = read_pnm(out + "/levels.pgm");
+  EXPECT_EQ(levels.samples.width(), 40);
+  EXPECT_EQ(levels.maxval, 3);
+  std::ifstream f(out + "/report.json");
+  const nlohmann::json j = nlohmann::json::parse(f);
+  EXPECT_EQ(j["display"]["width"], 40);
+  std::vector<std::string> names;
+  for (const auto& e : j["errors"]) {
+    names.push_back(e["name"]);
+    EXPECT_FALSE(e["viewing_condition"].get<std::string>().empty());
+  }
+  EXPECT_EQ(names, (std::vector<std::string>{"hvs_psnr_db", "gaussian_psnr_db", "tone_bias", "ssim_hvs"}));
+
+  // Without --size the image is fitted to the preset, and the stage says so.
+  const RunResult fitted = run("quantize " + image_ + " --method bayer8 --out " + out);
+  ASSERT_EQ(fitted.exit_code, 0) << fitted.output;
+  EXPECT_NE(fitted.output.find("fitted"), std::string::npos) << fitted.output;
+
+  for (const char* bad : {"0x10", "40", "40x24x3", "axb", "99999x10"}) {
+    const RunResult e = run("quantize " + image_ + " --size " + bad + " --out " + out);
+    EXPECT_NE(e.exit_code, 0) << bad;
+    EXPECT_NE(e.output.find("--size"), std::string::npos) << e.output;
+  }
+}
+
+}  // namespace
+}  // namespace phosphor::cli

@@ -1,0 +1,81 @@
+#include "host/quantize/dbs.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "host/metrics/error_metrics.h"
+#include "host/quantize/blue_noise.h"
+#include "host/quantize/error_diffusion.h"
+#include "host/quantize/ordered.h"
+
+namespace phosphor::quantize {
+namespace {
+
+Frame<float> smooth_image(int w, int h) {
+  Frame<float> f(w, h, 1);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const double r = std::hypot(x - w * 0.4, y - h * 0.6) / w;
+      f.at(x, y) = static_cast<float>(0.5 + 0.45 * std::cos(6.0 * r) * (1.0 - 0.5 * x / w));
+    }
+  }
+  return f;
+}
+
+double hvs(const Frame<float>& original, const LevelFrame& levels, const LevelTable& t) {
+  return metrics::hvs_psnr(original, metrics::displayed_intensity(levels, t), t).value;
+}
+
+TEST(Dbs, EachPassLowersThePerceivedErrorAndBeatsItsStartAndFloydSteinberg) {
+  const Frame<float> image = smooth_image(96, 96);
+  for (const LevelTable& t : {LevelTable::linear(2), LevelTable::from_table({0.0, 0.1, 0.4, 1.0})}) {
+    DbsStats stats;
+    DbsOptions o;
+    const LevelFrame out = direct_binary_search(image, t, o, &stats);
+    ASSERT_GE(stats.passes, 2);
+    ASSERT_EQ(stats.error.size(), static_cast<size_t>(stats.passes) + 1);
+    for (size_t i = 1; i < stats.error.size(); ++i) EXPECT_LT(stats.error[i], stats.error[i - 1]) << "pass " << i;
+    const double start = hvs(image, ordered_dither(image, t, blue_noise_64()), t);
+    const double fs = hvs(image, error_diffusion(image, t, {}), t);
+    const double dbs = hvs(image, out, t);
+    EXPECT_GT(dbs, start + 2.0) << "levels " << t.levels();
+    EXPECT_GT(dbs, fs) << "levels " << t.levels();
+  }
+}
+
+TEST(Dbs, FlatFieldKeepsItsMeanAndPassesAreAKnob) {
+  const LevelTable t = LevelTable::linear(2);
+  const Frame<float> flat(64, 64, 1, 0.3f);
+  DbsOptions o;
+  const LevelFrame out = direct_binary_search(flat, t, o);
+  double mean = 0;
+  for (uint8_t s : out.samples()) mean += s;
+  EXPECT_NEAR(mean / out.samples().size(), 0.3, 1e-3);
+  DbsStats one;
+  o.max_passes = 1;
+  direct_binary_search(flat, t, o, &one);
+  EXPECT_EQ(one.passes, 1);
+}
+
+TEST(BlueNoise, VoidAndClusterIsAPermutationWithNoLowFrequencyClumps) {
+  const DitherMatrix& m = blue_noise_64();
+  ASSERT_EQ(m.n, 64);
+  EXPECT_TRUE(is_permutation_matrix(m));
+  EXPECT_EQ(void_and_cluster(16, 1.5, 3).values, void_and_cluster(16, 1.5, 3).values);
+  // At 1/16 coverage the set pixels are spread out: every 8×8 tile of the torus holds
+  // between 1 and 8 of the 256 (white noise would often give 0 or more).
+  for (int ty = 0; ty < 8; ++ty) {
+    for (int tx = 0; tx < 8; ++tx) {
+      int count = 0;
+      for (int y = 0; y < 8; ++y) {
+        for (int x = 0; x < 8; ++x) count += m(tx * 8 + x, ty * 8 + y) < 256;
+      }
+      EXPECT_GE(count, 1);
+      EXPECT_LE(count, 8);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace phosphor::quantize

@@ -1,0 +1,78 @@
+#include "host/metrics/vision_filter.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "driver/error.h"
+#include "host/metrics/error_metrics.h"
+
+namespace phosphor::metrics {
+namespace {
+
+TEST(VisionFilter, NasanenPsfAtS3000IsSeventeenSquareAndSumsToOne) {
+  const Psf psf = nasanen_psf({});
+  EXPECT_EQ(psf.radius, 8);
+  double sum = 0;
+  for (float w : psf.weights) sum += w;
+  EXPECT_NEAR(sum, 1.0, 1e-5);
+  // p(r) ∝ (a² + r²)^(-3/2) with a = 1/(2πβ), β = (0.525 ln 11 + 3.91)·180/(π·3000).
+  const double beta = (0.525 * std::log(11.0) + 3.91) * 180.0 / (M_PI * 3000.0);
+  const double a = 1.0 / (2 * M_PI * beta);
+  EXPECT_NEAR(a, 1.61, 0.01);
+  EXPECT_NEAR(psf.at(0, 0) / psf.at(1, 0), std::pow((a * a + 1) / (a * a), 1.5), 1e-4);
+  EXPECT_FLOAT_EQ(psf.at(3, -2), psf.at(-2, 3));
+  // A closer viewer (smaller S) sees a narrower blur.
+  EXPECT_LT(nasanen_psf({1000.0}).radius, psf.radius);
+  EXPECT_THROW(nasanen_psf({-5.0}), Error);
+}
+
+TEST(VisionFilter, FlatFieldsPassUnchangedAndTheFilterWraps) {
+  const Frame<float> flat(20, 12, 1, 0.3f);
+  const Frame<float> seen_flat = filter(flat, nasanen_psf({}));
+  for (float v : seen_flat.samples()) EXPECT_NEAR(v, 0.3f, 1e-5);
+  Frame<float> dot(20, 12, 1, 0.0f);
+  dot.at(0, 0) = 1.0f;
+  const Frame<float> seen = filter(dot, nasanen_psf({}));
+  EXPECT_FLOAT_EQ(seen.at(19, 0), seen.at(1, 0));  // wrapped neighbour
+  EXPECT_FLOAT_EQ(seen.at(0, 11), seen.at(0, 1));
+}
+
+TEST(ErrorFigures, HvsPsnrOfAUniformOffsetIsExact) {
+  const LevelTable t = LevelTable::linear(2);
+  const Frame<float> a(32, 32, 1, 0.5f), b(32, 32, 1, 0.4f);
+  EXPECT_NEAR(hvs_psnr(a, b, t).value, 10 * std::log10(1 / 0.01), 1e-3);
+  EXPECT_TRUE(std::isinf(hvs_psnr(a, a, t).value));
+  EXPECT_NE(hvs_psnr(a, b, t).viewing_condition.find("S = 3000"), std::string::npos);
+}
+
+TEST(ErrorFigures, TheEyeBlursAFineCheckerboardToGrey) {
+  const LevelTable t = LevelTable::linear(2);
+  Frame<float> checker(64, 64, 1);
+  for (int y = 0; y < 64; ++y) {
+    for (int x = 0; x < 64; ++x) checker.at(x, y) = static_cast<float>((x + y) % 2);
+  }
+  const Frame<float> grey(64, 64, 1, 0.5f);
+  Frame<float> coarse(64, 64, 1);
+  for (int y = 0; y < 64; ++y) {
+    for (int x = 0; x < 64; ++x) coarse.at(x, y) = static_cast<float>((x / 8 + y / 8) % 2);
+  }
+  const double fine = hvs_psnr(grey, checker, t).value, blocky = hvs_psnr(grey, coarse, t).value;
+  EXPECT_GT(fine, 30.0);
+  EXPECT_LT(blocky, fine - 15.0);
+  EXPECT_GT(ssim_hvs(grey, checker, t).value, ssim_hvs(grey, coarse, t).value);
+  EXPECT_NEAR(ssim_hvs(coarse, coarse, t).value, 1.0, 1e-6);
+}
+
+TEST(ErrorFigures, AllFiguresDeclareTheirViewingCondition) {
+  const LevelTable t = LevelTable::linear(4);
+  const auto figures = all_figures(Frame<float>(16, 16, 1, 0.2f), Frame<float>(16, 16, 1, 1.0f / 3), t);
+  ASSERT_EQ(figures.size(), 4u);
+  EXPECT_EQ(figures[0].name, "hvs_psnr_db");
+  EXPECT_EQ(figures[3].name, "ssim_hvs");
+  for (const auto& f : figures) EXPECT_FALSE(f.viewing_condition.empty()) << f.name;
+  EXPECT_THROW(hvs_psnr(Frame<float>(4, 4, 1), Frame<float>(5, 4, 1), t), Error);
+}
+
+}  // namespace
+}  // namespace phosphor::metrics
