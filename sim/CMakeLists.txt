@@ -1,6 +1,10 @@
 add_library(phosphor_sim
   display_model.cpp
   screen.cpp
+  spot_profile.cpp
+  persistence.cpp
+  epaper.cpp
+  screen_sequence.cpp
   usb/usb_device.cpp
   usb/fault_injector.cpp
   gud/gud_display.cpp

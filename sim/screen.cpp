@@ -4,6 +4,7 @@
 
 #include "driver/error.h"
 #include "io/srgb.h"
+#include "sim/spot_profile.h"
 
 namespace phosphor::sim {
 
@@ -23,31 +24,45 @@ constexpr std::array<Theme, 5> kThemes{{
     {"lcd", {0.60, 0.62, 0.58}, {0.030, 0.032, 0.036}},     // reflective memory LCD
     {"epaper", {0.70, 0.69, 0.64}, {0.022, 0.022, 0.026}},  // electrophoretic ink on paper
 }};
+
+const Theme& find_theme(const std::string& name) {
+  for (const Theme& t : kThemes) {
+    if (name == t.name) return t;
+  }
+  throw Error(ErrorCode::kInvalidInput,
+              "unknown screen theme '" + name + "'; known themes: " + screen_themes());
+}
+
+// The theme's colour at relative luminance l, mixed in linear light, encoded as sRGB.
+inline void shade(const Theme& t, double l, uint8_t* rgb) {
+  for (int c = 0; c < 3; ++c) rgb[c] = linear_to_srgb8(t.dark[c] + l * (t.lit[c] - t.dark[c]));
+}
 }  // namespace
 
 const char* screen_themes() { return "white, green, amber, lcd, epaper"; }
 
+void check_theme(const std::string& theme) { find_theme(theme); }
+
 Frame<uint8_t> render_screen(const Frame<float>& lum, const ScreenOptions& o) {
-  const Theme* theme = nullptr;
-  for (const Theme& t : kThemes) {
-    if (o.theme == t.name) theme = &t;
+  const Theme& theme = find_theme(o.theme);
+  if (o.scale < 1 || o.scale > 64 || o.gap < 0 || o.gap >= o.scale) {
+    throw Error(ErrorCode::kInvalidInput, "screen scale must be in 1..64 and gap in 0..scale-1");
   }
-  if (!theme) {
-    throw Error(ErrorCode::kInvalidInput,
-                "unknown screen theme '" + o.theme + "'; known themes: " + screen_themes());
-  }
-  if (o.scale < 1 || o.gap < 0 || o.gap >= o.scale) {
-    throw Error(ErrorCode::kInvalidInput, "screen scale must be >= 1 and gap in 0..scale-1");
+  if (o.spot_sigma > 0.0) {
+    const Frame<float> light = spread_spots(lum, o.scale, o.spot_sigma);
+    Frame<uint8_t> out(light.width(), light.height(), 3);
+    for (int y = 0; y < light.height(); ++y) {
+      for (int x = 0; x < light.width(); ++x) shade(theme, light.at(x, y), &out.at(x, y, 0));
+    }
+    return out;
   }
   Frame<uint8_t> out(lum.width() * o.scale, lum.height() * o.scale, 3);
+  std::array<uint8_t, 3> gap_rgb;
+  shade(theme, 0.0, gap_rgb.data());
   for (int y = 0; y < lum.height(); ++y) {
     for (int x = 0; x < lum.width(); ++x) {
-      const double l = lum.at(x, y);
-      std::array<uint8_t, 3> rgb, gap_rgb;
-      for (int c = 0; c < 3; ++c) {
-        rgb[c] = linear_to_srgb8(theme->dark[c] + l * (theme->lit[c] - theme->dark[c]));
-        gap_rgb[c] = linear_to_srgb8(theme->dark[c]);
-      }
+      std::array<uint8_t, 3> rgb;
+      shade(theme, lum.at(x, y), rgb.data());
       for (int sy = 0; sy < o.scale; ++sy) {
         for (int sx = 0; sx < o.scale; ++sx) {
           const bool in_gap = sx >= o.scale - o.gap || sy >= o.scale - o.gap;

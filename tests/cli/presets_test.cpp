@@ -123,5 +123,60 @@ TEST(DemoOnSpecFile, ADisplayFromJson) {
   fs::remove_all(dir);
 }
 
+TEST(Play, FramesCarryPersistenceAndGhostingUnderPhysics) {
+  const fs::path dir = fs::temp_directory_path() / ("phosphor_play_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  // A bright square moving right on black, 3 frames.
+  std::string args;
+  for (int i = 0; i < 3; ++i) {
+    Frame<uint8_t> img(64, 48, 1, 0);
+    for (int y = 20; y < 28; ++y)
+      for (int x = 8 + 16 * i; x < 16 + 16 * i; ++x) img.at(x, y) = 255;
+    const std::string p = (dir / ("f" + std::to_string(i) + ".pgm")).string();
+    write_pgm(p, img, 255);
+    args += " " + p;
+  }
+  std::string out;
+  ASSERT_EQ(run_quiet("play" + args + " --display crt32-640x480 --physics --out " + (dir / "crt").string(), &out), 0) << out;
+  for (const char* f : {"screen-0001.png", "screen-0002.png", "screen-0003.png", "levels-0003.pgm"}) {
+    EXPECT_TRUE(fs::exists(dir / "crt" / f)) << f;
+  }
+  // Frame 3: the square has moved on, but where it was in frame 1 the phosphor still
+  // glows above the untouched background.
+  const RawImage last = read_png((dir / "crt" / "screen-0003.png").string());
+  const int sx = 640 / 64, sy = 480 / 48;  // the images are fitted to the display
+  const int was_x = 12 * sx, y = 24 * sy, never_x = 60 * sx;
+  EXPECT_GT(last.samples.at(was_x, y, 1), last.samples.at(never_x, y, 1)) << "afterglow of frame 1";
+  out.clear();
+  ASSERT_EQ(run_quiet("play" + args + " --display crt32-640x480 --out " + (dir / "plain").string(), &out), 0) << out;
+  const RawImage plain = read_png((dir / "plain" / "screen-0003.png").string());
+  EXPECT_EQ(plain.samples.at(was_x, y, 1), plain.samples.at(never_x, y, 1)) << "no physics: no afterglow";
+
+  out.clear();
+  ASSERT_EQ(run_quiet("play" + args + " --display epd4-800x480 --physics --out " + (dir / "epd").string(), &out), 0) << out;
+  const RawImage epd = read_png((dir / "epd" / "screen-0003.png").string());
+  // Where the square was in frame 2, frame 3's black keeps a ghost (g = 0.02) of its white.
+  const int ex = 28 * 800 / 64, ey = 24 * 480 / 48, enever = 60 * 800 / 64;
+  EXPECT_GT(epd.samples.at(ex, ey, 0), epd.samples.at(enever, ey, 0) + 5) << "ghost of the white square on black";
+  fs::remove_all(dir);
+}
+
+TEST(DemoPhysics, ScreenThroughTheSpotModelAndTheStageIsReported) {
+  const fs::path dir = fs::temp_directory_path() / ("phosphor_physics_" + std::to_string(::getpid()));
+  std::string out;
+  ASSERT_EQ(run_quiet("demo --display crt32-640x480 --physics --scale 2 --out " + dir.string(), &out), 0) << out;
+  EXPECT_NE(out.find("Gaussian spot"), std::string::npos) << out;
+  EXPECT_EQ(read_png((dir / "screen.png").string()).samples.width(), 1280);
+  const auto report = nlohmann::json::parse(std::ifstream(dir / "report.json"));
+  bool ran = false;
+  for (const auto& s : report["stages"]) ran |= s["name"] == "physics" && s["status"] == "run";
+  EXPECT_TRUE(ran);
+  out.clear();
+  EXPECT_NE(run_quiet("demo --theme purple --out " + dir.string(), &out), 0);
+  EXPECT_NE(out.find("unknown screen theme 'purple'"), std::string::npos) << out;
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace phosphor

@@ -47,6 +47,9 @@ void add_common_flags(CLI::App* cmd, CommonFlags& f) {
       ->check(CLI::Range(0, 15))
       ->capture_default_str();
   cmd->add_option("--theme", f.theme, "screen colour: white, green, amber, lcd, epaper (default: the display's)");
+  cmd->add_flag("--physics", f.physics,
+                "draw screen.png through the display's physical model: Gaussian beam spot (use --scale 4 "
+                "or more to see it), e-paper ghosting");
 }
 
 PipelineOptions pipeline_options(const CommonFlags& f) {
@@ -59,6 +62,7 @@ PipelineOptions pipeline_options(const CommonFlags& f) {
   o.screen.scale = f.scale;
   o.screen.gap = f.gap;
   o.screen.theme = f.theme;
+  o.physics = f.physics;
   return o;
 }
 

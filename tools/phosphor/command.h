@@ -31,6 +31,7 @@ struct CommonFlags {
   int scale = 1;
   int gap = 0;
   std::string theme;
+  bool physics = false;
 };
 void add_common_flags(CLI::App* cmd, CommonFlags& flags);
 PipelineOptions pipeline_options(const CommonFlags& flags);

@@ -12,6 +12,7 @@
 #include "io/image_io.h"
 #include "host/shade/renderer.h"
 #include "sim/display_model.h"
+#include "sim/screen_sequence.h"
 
 namespace phosphor::cli {
 
@@ -130,6 +131,7 @@ Frame<float> fit_to_display(const Frame<float>& image, int width, int height) {
 
 PipelineResult run_pipeline(const PipelineInput& in, const PipelineOptions& o) {
   validate(o.display);
+  sim::check_theme(o.screen.theme.empty() ? o.display.theme : o.screen.theme);
   const quantize::Method& method = quantize::find_method(o.method);
   prepare_out_dir(o.out_dir);
   const DisplaySpec& d = o.display;
@@ -212,8 +214,26 @@ PipelineResult run_pipeline(const PipelineInput& in, const PipelineOptions& o) {
     }
     sim::ScreenOptions screen = o.screen;
     if (screen.theme.empty()) screen.theme = d.theme;
-    write_png(file("screen.png"), sim::render_screen(luminance, screen));
+    if (!o.physics) write_png(file("screen.png"), sim::render_screen(luminance, screen));
     t.done();
+  }
+  if (o.physics) {
+    StageTimer t(r.stages, "physics");
+    sim::ScreenOptions screen = o.screen;
+    if (screen.theme.empty()) screen.theme = d.theme;
+    sim::ScreenSequence sequence(d, screen, true);
+    write_png((fs::path(o.out_dir) / "screen.png").string(), sequence.show(framebuffer));
+    r.files.push_back((fs::path(o.out_dir) / "screen.png").string());
+    std::string note;
+    auto add = [&note](const std::string& s) { note += (note.empty() ? "" : "; ") + s; };
+    if (d.physics.spot_sigma > 0) add("Gaussian spot sigma " + std::to_string(d.physics.spot_sigma) + " pitch");
+    if (d.layout.order == MemoryOrder::kTwoPlane && d.physics.ghosting > 0) {
+      add("e-paper ghost of the previous plane, g = " + std::to_string(d.physics.ghosting));
+    }
+    if (d.physics.persistence_ms > 0) add("persistence: a still picture shows its own intensity");
+    t.done(note.empty() ? "display has no physical model parameters" : note);
+  } else {
+    skipped(r.stages, "physics", "off: --physics draws screen.png with the beam spot, persistence and ghosting");
   }
   write_report((fs::path(o.out_dir) / "report.json").string(), in, o, r);
   r.files.push_back((fs::path(o.out_dir) / "report.json").string());

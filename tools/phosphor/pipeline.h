@@ -34,6 +34,7 @@ struct PipelineOptions {
   std::string method = "ordered2";
   quantize::Options quantize;
   sim::ScreenOptions screen;
+  bool physics = false;  // screen.png through the display's physical model (sim/screen_sequence.h)
   std::string out_dir = "out";
 };
 
