@@ -45,6 +45,8 @@ inline double cos_power(const glm::dvec3& r, const glm::dvec3& v, double n) {
   const double one_minus_cos = 0.5 * glm::dot(diff, diff);
   if (!(one_minus_cos < 1.0)) return 0.0;
   if (n == 0.0) return 1.0;
+  // log1p(−x) ≤ −x, so n·x > 745 already means the result is below the smallest double.
+  if (n * one_minus_cos > 745.0) return 0.0;
   const double e = n * std::log1p(-one_minus_cos);
   if (e < -745.0) return 0.0;  // below the smallest double: skip exp's work
   return std::exp(e);

@@ -48,10 +48,16 @@ Mesh tessellate(const Sphere& sphere, int stacks, int slices) {
   return mesh;
 }
 
-Mesh tessellate(const Sphere& sphere) {
+namespace {
+int sphere_stacks(const Sphere& sphere) {
   const int target = sphere.triangles > 0 ? sphere.triangles : kDefaultSphereTriangles;
   // A UV sphere with slices = 2·stacks has about 4·stacks² triangles.
-  const int stacks = std::clamp(static_cast<int>(std::lround(std::sqrt(target / 4.0))), 4, 1000);
+  return std::clamp(static_cast<int>(std::lround(std::sqrt(target / 4.0))), 4, 1000);
+}
+}  // namespace
+
+Mesh tessellate(const Sphere& sphere) {
+  const int stacks = sphere_stacks(sphere);
   return tessellate(sphere, stacks, 2 * stacks);
 }
 
@@ -238,6 +244,14 @@ Geometry geometry_of(std::vector<Mesh> meshes) {
 
 Geometry build_geometry(const Scene& scene) {
   Geometry g;
+  // Bound the analytic objects' triangles before tessellating any of them.
+  size_t planned = 2 * scene.planes.size() + 12 * scene.boxes.size();
+  for (const Sphere& s : scene.spheres) planned += 4 * static_cast<size_t>(sphere_stacks(s)) * sphere_stacks(s);
+  if (planned > kMaxSceneTriangles) {
+    throw Error(ErrorCode::kLimit, "scene: the spheres, planes and boxes need " + std::to_string(planned) +
+                                       " triangles; the limit is " + std::to_string(kMaxSceneTriangles) +
+                                       "; lower the spheres' 'triangles'");
+  }
   size_t triangles = 0;
   auto add = [&](Mesh&& mesh, SceneObject::Kind kind, int source) {
     triangles += mesh.indices.size() / 3;

@@ -94,11 +94,36 @@ struct Setup {
   int bx0, by0, bx1, by1;  // pixel bounding box, inclusive, clamped to the frame
 };
 
+struct Screen {
+  int64_t x, y;  // fixed point
+  float key, inv_w, b1, b2;
+};
+
 struct Context {
   const RasterJob& job;
   int width, height;
   std::vector<glm::dvec4> clip;  // per geometry vertex
+  std::vector<Screen> screen;    // per geometry vertex (valid where w > 0)
 };
+
+inline Screen to_screen(const Context& c, const glm::dvec4& clip, double b1, double b2) {
+  const double inv_w = 1.0 / clip.w;
+  const double nx = clip.x * inv_w, ny = clip.y * inv_w, nz = clip.z * inv_w;
+  const double sx = (nx * 0.5 + 0.5) * c.width, sy = (0.5 - ny * 0.5) * c.height;
+  float key;
+  float iw;
+  if (c.job.projection == Projection::kPerspective) {
+    key = static_cast<float>(inv_w);
+    iw = key;
+  } else {
+    key = static_cast<float>(0.5 - 0.5 * nz);
+    iw = 1.0f;
+  }
+  // Round to the sub-pixel grid (inline; llround is a libm call).
+  const double fx = sx * kSub, fy = sy * kSub;
+  return {static_cast<int64_t>(fx + (fx >= 0 ? 0.5 : -0.5)), static_cast<int64_t>(fy + (fy >= 0 ? 0.5 : -0.5)), key, iw,
+          static_cast<float>(b1), static_cast<float>(b2)};
+}
 
 bool top_left(int64_t ax, int64_t ay, int64_t bx, int64_t by) {
   const int64_t dy = by - ay, dx = bx - ax;
@@ -106,30 +131,8 @@ bool top_left(int64_t ax, int64_t ay, int64_t bx, int64_t by) {
 }
 
 // Turns one polygon (clip space) into setups, a fan of triangles.
-void emit(const Context& c, const ClipVertex* poly, int n, uint32_t tri, bool clipped, bool cull,
-          std::vector<Setup>& out) {
+void emit(const Context& c, const Screen* sv, int n, uint32_t tri, bool clipped, bool cull, std::vector<Setup>& out) {
   if (n < 3) return;
-  struct Screen {
-    int64_t x, y;
-    float key, inv_w, b1, b2;
-  } sv[12];
-  for (int k = 0; k < n; ++k) {
-    const double w = poly[k].clip.w;
-    const double inv_w = 1.0 / w;
-    const double nx = poly[k].clip.x * inv_w, ny = poly[k].clip.y * inv_w, nz = poly[k].clip.z * inv_w;
-    const double sx = (nx * 0.5 + 0.5) * c.width, sy = (0.5 - ny * 0.5) * c.height;
-    float key;
-    float iw;
-    if (c.job.projection == Projection::kPerspective) {
-      key = static_cast<float>(inv_w);
-      iw = key;
-    } else {
-      key = static_cast<float>(0.5 - 0.5 * nz);
-      iw = 1.0f;
-    }
-    sv[k] = {std::llround(sx * kSub), std::llround(sy * kSub), key, iw, static_cast<float>(poly[k].b1),
-             static_cast<float>(poly[k].b2)};
-  }
   for (int k = 1; k + 1 < n; ++k) {
     Screen v0 = sv[0], v1 = sv[k], v2 = sv[k + 1];
     const int64_t area = (v1.x - v0.x) * (v2.y - v0.y) - (v1.y - v0.y) * (v2.x - v0.x);
@@ -192,7 +195,11 @@ void setup_triangle(const Context& c, uint32_t tri, std::vector<Setup>& out) {
   }
   const bool cull = c.job.cull_back_faces && g.objects[g.triangle_object[tri]].closed;
   if (inside) {
-    emit(c, a, 3, tri, false, cull, out);
+    Screen sv[3] = {c.screen[idx[0]], c.screen[idx[1]], c.screen[idx[2]]};
+    sv[0].b1 = 0, sv[0].b2 = 0;
+    sv[1].b1 = 1, sv[1].b2 = 0;
+    sv[2].b1 = 0, sv[2].b2 = 1;
+    emit(c, sv, 3, tri, false, cull, out);
     return;
   }
   int n = 3;
@@ -203,7 +210,9 @@ void setup_triangle(const Context& c, uint32_t tri, std::vector<Setup>& out) {
   n = clip_plane(b, n, a, [](const glm::dvec4& p) { return kGuard * p.w + p.x; });
   n = clip_plane(a, n, b, [](const glm::dvec4& p) { return kGuard * p.w - p.y; });
   n = clip_plane(b, n, a, [](const glm::dvec4& p) { return kGuard * p.w + p.y; });
-  emit(c, a, n, tri, true, cull, out);
+  Screen sv[12];
+  for (int k = 0; k < n; ++k) sv[k] = to_screen(c, a[k].clip, a[k].b1, a[k].b2);
+  emit(c, sv, n, tri, true, cull, out);
 }
 
 // Rasterizes setup s inside the pixel rectangle [x0,x1]×[y0,y1]; frag(x, y, key, λ1, λ2).
@@ -273,11 +282,15 @@ std::vector<std::vector<Setup>> setup_all(Context& c) {
   const Geometry& g = *c.job.geometry;
   const int threads = std::max(1, c.job.threads);
   c.clip.resize(g.positions.size());
+  c.screen.resize(g.positions.size());
   const int vchunks = static_cast<int>(std::min<size_t>(threads, std::max<size_t>(1, g.positions.size() / 4096 + 1)));
   parallel_for(vchunks, threads, [&](int k) {
     const size_t n = g.positions.size();
     const size_t lo = n * k / vchunks, hi = n * (k + 1) / vchunks;
-    for (size_t i = lo; i < hi; ++i) c.clip[i] = c.job.view_projection * glm::dvec4(g.positions[i], 1.0);
+    for (size_t i = lo; i < hi; ++i) {
+      c.clip[i] = c.job.view_projection * glm::dvec4(g.positions[i], 1.0);
+      if (c.clip[i].w > 0) c.screen[i] = to_screen(c, c.clip[i], 0.0, 0.0);
+    }
   });
   const std::vector<uint32_t>& tris = *c.job.triangles;
   const int slices = static_cast<int>(std::min<size_t>(threads, std::max<size_t>(1, tris.size() / 2048 + 1)));
@@ -293,7 +306,7 @@ std::vector<std::vector<Setup>> setup_all(Context& c) {
 }  // namespace
 
 void rasterize(const RasterJob& job, VisibilityBuffer& out) {
-  Context c{job, out.width, out.height, {}};
+  Context c{job, out.width, out.height, {}, {}};
   std::vector<std::vector<Setup>> setups = setup_all(c);
   const int tiles_x = (out.width + kTileSize - 1) / kTileSize;
   const int tiles_y = (out.height + kTileSize - 1) / kTileSize;
@@ -341,7 +354,7 @@ void rasterize(const RasterJob& job, VisibilityBuffer& out) {
 void for_each_fragment(const RasterJob& job, int width, int height,
                        const std::function<void(const Fragment&)>& visit) {
   RasterJob one = job;
-  Context c{one, width, height, {}};
+  Context c{one, width, height, {}, {}};
   std::vector<std::vector<Setup>> setups = setup_all(c);
   for (const auto& slice : setups) {
     for (const Setup& s : slice) {

@@ -89,14 +89,16 @@ struct Kernel {
     const glm::dvec3& p2 = g.positions[idx[2]];
     const double b1 = fb1, b2 = fb2, b0 = 1.0 - b1 - b2;
     const glm::dvec3 p = p0 + b1 * (p1 - p0) + b2 * (p2 - p0);
-    glm::dvec3 face = safe_unit(glm::cross(p1 - p0, p2 - p0), {0, 0, 1});
-    glm::dvec3 n = safe_unit(b0 * g.normals[idx[0]] + b1 * g.normals[idx[1]] + b2 * g.normals[idx[2]], face);
-    const glm::dvec3 v = safe_unit(sc.eye - p, face);
+    glm::dvec3 face = glm::cross(p1 - p0, p2 - p0);  // unnormalised until shadows need it
+    glm::dvec3 n = safe_unit(b0 * g.normals[idx[0]] + b1 * g.normals[idx[1]] + b2 * g.normals[idx[2]],
+                             safe_unit(face, {0, 0, 1}));
+    const glm::dvec3 v = safe_unit(sc.eye - p, n);
     // Seen from behind, a surface shows its other side.
     if (glm::dot(face, v) < 0) {
       face = -face;
       n = -n;
     }
+    if constexpr ((F & kShadows) != 0) face = safe_unit(face, n);
     const uint32_t object = g.triangle_object[tri];
     const PreparedMaterial& m = sc.materials[g.objects[object].material];
     C kd = col(m.kd);

@@ -311,6 +311,9 @@ Scene parse_scene(const std::string& text, const std::string& source) {
   } catch (const json::parse_error& e) {
     throw Error(ErrorCode::kInvalidInput,
                 source + ": not valid JSON at byte " + std::to_string(e.byte) + ": " + e.what());
+  } catch (const json::exception& e) {  // e.g. a number too large for a double (1e400)
+    throw Error(ErrorCode::kInvalidInput, source + ": cannot read the JSON: " + e.what() +
+                                              "; numbers must fit a double (|x| < 1.8e308)");
   }
   r.check_keys(root, "$", {"camera", "ambient", "textures", "materials", "lights", "spheres", "planes", "boxes", "meshes"});
   Scene s;

@@ -1,0 +1,9 @@
+add_library(phosphor_bench_scenes STATIC bench_scenes.cpp)
+target_include_directories(phosphor_bench_scenes PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(phosphor_bench_scenes PRIVATE PHOSPHOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(phosphor_bench_scenes PUBLIC phosphor::shade)
+phosphor_target_defaults(phosphor_bench_scenes)
+
+add_executable(shade_bench shade_bench.cpp)
+target_link_libraries(shade_bench PRIVATE phosphor_bench_scenes benchmark::benchmark)
+phosphor_target_defaults(shade_bench)
