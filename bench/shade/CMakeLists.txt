@@ -7,3 +7,15 @@ phosphor_target_defaults(phosphor_bench_scenes)
 add_executable(shade_bench shade_bench.cpp)
 target_link_libraries(shade_bench PRIVATE phosphor_bench_scenes benchmark::benchmark)
 phosphor_target_defaults(shade_bench)
+
+# The Mesa llvmpipe peer (EGL surfaceless + GLSL). Its packages are in bench/shade/packages.txt,
+# installed by bench/shade/run.sh, not by scripts/install-deps.sh.
+find_library(PHOSPHOR_EGL_LIB EGL)
+find_library(PHOSPHOR_OPENGL_LIB OpenGL)
+if(PHOSPHOR_EGL_LIB AND PHOSPHOR_OPENGL_LIB)
+  add_executable(shade_llvmpipe_peer llvmpipe_peer.cpp)
+  target_link_libraries(shade_llvmpipe_peer PRIVATE phosphor_bench_scenes ${PHOSPHOR_EGL_LIB} ${PHOSPHOR_OPENGL_LIB})
+  phosphor_target_defaults(shade_llvmpipe_peer)
+else()
+  message(STATUS "bench: libEGL/libOpenGL not found; shade_llvmpipe_peer not built (bash bench/shade/run.sh installs them)")
+endif()

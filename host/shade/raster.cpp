@@ -22,7 +22,7 @@ void VisibilityBuffer::reset(int w, int h, bool only_depth) {
     b2.clear();
   } else {
     triangle.assign(n, kNoTriangle);
-    b1.resize(n);
+    b1.resize(n);  // read only where a triangle was drawn, so not cleared
     b2.resize(n);
   }
 }

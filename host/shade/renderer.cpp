@@ -64,7 +64,7 @@ struct Prepared {
 glm::dvec3 safe_unit(const glm::dvec3& v, const glm::dvec3& fallback) {
   const double l2 = glm::dot(v, v);
   if (!(l2 > 1e-300) || !(l2 < 1e300)) return fallback;
-  return v / std::sqrt(l2);
+  return v * (1.0 / std::sqrt(l2));
 }
 
 // The model at one visible point of triangle `tri`, with the stages of F compiled in.
@@ -90,14 +90,17 @@ struct Kernel {
     const double b1 = fb1, b2 = fb2, b0 = 1.0 - b1 - b2;
     const glm::dvec3 p = p0 + b1 * (p1 - p0) + b2 * (p2 - p0);
     glm::dvec3 face = glm::cross(p1 - p0, p2 - p0);  // unnormalised until shadows need it
-    glm::dvec3 n = safe_unit(b0 * g.normals[idx[0]] + b1 * g.normals[idx[1]] + b2 * g.normals[idx[2]],
-                             safe_unit(face, {0, 0, 1}));
-    const glm::dvec3 v = safe_unit(sc.eye - p, n);
+    const glm::dvec3 interpolated = b0 * g.normals[idx[0]] + b1 * g.normals[idx[1]] + b2 * g.normals[idx[2]];
+    const double n2 = glm::dot(interpolated, interpolated);
+    glm::dvec3 n = (n2 > 1e-300 && n2 < 1e300) ? interpolated * (1.0 / std::sqrt(n2)) : safe_unit(face, {0, 0, 1});
+    const glm::dvec3 to_eye = sc.eye - p;
     // Seen from behind, a surface shows its other side.
-    if (glm::dot(face, v) < 0) {
+    if (glm::dot(face, to_eye) < 0) {
       face = -face;
       n = -n;
     }
+    glm::dvec3 v{0.0};  // unit direction to the eye: only the specular term needs it
+    if constexpr ((F & kSpecular) != 0) v = safe_unit(to_eye, n);
     if constexpr ((F & kShadows) != 0) face = safe_unit(face, n);
     const uint32_t object = g.triangle_object[tri];
     const PreparedMaterial& m = sc.materials[g.objects[object].material];
@@ -288,6 +291,7 @@ struct Renderer::Cache {
   std::vector<std::vector<std::unique_ptr<ShadowPolyhedra>>> polys;   // per light, per sample
   std::vector<std::unique_ptr<ShadowPattern>> patterns;               // per light
   bool shadows_built = false;
+  VisibilityBuffer visibility;  // kept between frames: no page faults for a new buffer each frame
   Texture white = checker_texture("identity-white", 1, 1, 1.0f, 1.0f);
   Texture flat = checker_texture("identity-flat", 1, 1, 0.0f, 0.0f);
 };
@@ -420,7 +424,7 @@ Frame<float> Renderer::render(int width, int height, const RenderOptions& option
 
   // Visibility.
   Frame<float> frame(width, height, options.colour ? 3 : 1, 0.0f);
-  VisibilityBuffer vb;
+  VisibilityBuffer& vb = c.visibility;
   RasterJob job;
   job.geometry = &g;
   job.view_projection = view_projection(scene_.camera, width, height);
