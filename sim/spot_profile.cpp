@@ -11,12 +11,16 @@ namespace {
 
 int kernel_radius(double sigma) { return static_cast<int>(std::ceil(4.0 * sigma)) + 1; }
 
-// Σ_n exp(−n²/2σ²) over the pixel lattice: one axis of a flat field at a pixel centre.
-double lattice_sum(double sigma) {
-  double s = 0;
-  const int r = kernel_radius(sigma);
-  for (int n = -r; n <= r; ++n) s += std::exp(-n * n / (2.0 * sigma * sigma));
-  return s;
+// One axis of a flat field of luminance 1, averaged over the samples of one pitch:
+// (1/scale)·Σ_s Σ_n exp(−d²/2σ²). Dividing by it makes the sampled picture conserve light.
+double flat_field_mean(double sigma, int scale) {
+  double sum = 0;
+  const int r = kernel_radius(sigma) + 1;
+  for (int s = 0; s < scale; ++s) {
+    const double pos = (s + 0.5) / scale - 0.5;  // offset from a pixel centre
+    for (int n = -r; n <= r; ++n) sum += std::exp(-(pos - n) * (pos - n) / (2.0 * sigma * sigma));
+  }
+  return sum / scale;
 }
 
 struct Tap {
@@ -27,7 +31,7 @@ struct Tap {
 // For each picture sample along an axis of `pixels` device pixels: the pixels it sees.
 std::vector<std::vector<Tap>> axis_taps(int pixels, int scale, double sigma) {
   const int r = kernel_radius(sigma);
-  const double norm = 1.0 / lattice_sum(sigma);
+  const double norm = 1.0 / flat_field_mean(sigma, scale);
   std::vector<std::vector<Tap>> taps(static_cast<size_t>(pixels) * scale);
   for (size_t s = 0; s < taps.size(); ++s) {
     const double pos = (s + 0.5) / scale;  // in pitches
@@ -44,9 +48,9 @@ std::vector<std::vector<Tap>> axis_taps(int pixels, int scale, double sigma) {
 
 }  // namespace
 
-double lone_spot_peak(double sigma) {
-  const double s = lattice_sum(sigma);
-  return 1.0 / (s * s);
+double spot_peak(double sigma, int scale) {
+  const double m = flat_field_mean(sigma, scale);
+  return 1.0 / (m * m);
 }
 
 Frame<float> spread_spots(const Frame<float>& lum, int scale, double sigma) {

@@ -7,12 +7,15 @@
 namespace phosphor::sim {
 
 // Spreads per-pixel relative luminance into a picture of `scale` samples per pixel pitch
-// on each axis (sample centres at (i + 0.5)/scale pitches). The spot's peak is
-// normalised so that a uniformly lit field shows its own luminance at the pixel centres;
-// between centres it dips (scan-line structure) for σ below about 0.5 pitch.
+// on each axis (sample centres at (i + 0.5)/scale pitches). Light is conserved: each
+// pixel's spot carries its luminance times one pitch², so a uniformly lit field has its
+// own luminance on average; for σ below about 0.5 pitch it ripples around that mean
+// (brighter at pixel centres, darker between: scan-line structure), and the emulated
+// screen clips peaks above the theme's brightest colour.
 Frame<float> spread_spots(const Frame<float>& luminance, int scale, double sigma);
 
-// Peak (centre) value of one lone lit pixel of luminance 1 under that normalisation.
-double lone_spot_peak(double sigma);
+// The spot's amplitude: the value at its centre of one lone pixel of luminance 1,
+// sampled `scale` times per pitch (about 1/(2πσ²)).
+double spot_peak(double sigma, int scale);
 
 }  // namespace phosphor::sim

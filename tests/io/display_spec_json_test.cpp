@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -106,6 +107,19 @@ TEST(DisplaySpecJson, ResolvePicksAFileOrAPreset) {
     EXPECT_NE(std::string(e.what()).find("missing.json"), std::string::npos);
   }
   std::filesystem::remove_all(dir);
+}
+
+TEST(DisplaySpecJson, TheDocumentedExampleFilesLoad) {
+  const char* root = std::getenv("PHOSPHOR_SOURCE_DIR");
+  ASSERT_NE(root, nullptr);
+  int loaded = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(root) + "/docs/displays")) {
+    if (e.path().extension() != ".json") continue;
+    const DisplaySpec d = load_display_spec(e.path().string());
+    EXPECT_FALSE(d.name.empty()) << e.path();
+    ++loaded;
+  }
+  EXPECT_GE(loaded, 3);
 }
 
 }  // namespace

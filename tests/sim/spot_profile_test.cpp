@@ -9,12 +9,21 @@
 namespace phosphor::sim {
 namespace {
 
-TEST(SpotProfile, AFlatFieldShowsItsOwnLuminanceAtPixelCentres) {
-  const Frame<float> flat(12, 12, 1, 0.6f);
-  const Frame<float> out = spread_spots(flat, 3, 0.5);
-  ASSERT_EQ(out.width(), 36);
-  // Sample (3·6 + 1) sits at the centre of pixel 6 (scale 3: samples at 1/6, 1/2, 5/6).
-  EXPECT_NEAR(out.at(19, 19), 0.6, 1e-5);
+TEST(SpotProfile, AFlatFieldKeepsItsMeanLuminance) {
+  for (double sigma : {0.3, 0.45, 0.8}) {
+    const Frame<float> flat(20, 20, 1, 0.6f);
+    const int scale = 4;
+    const Frame<float> out = spread_spots(flat, scale, sigma);
+    ASSERT_EQ(out.width(), 80);
+    double mean = 0;  // one interior pixel's samples, away from the screen edge
+    for (int y = 40; y < 44; ++y)
+      for (int x = 40; x < 44; ++x) mean += out.at(x, y);
+    EXPECT_NEAR(mean / 16, 0.6, 1e-5) << "sigma " << sigma;
+  }
+  // σ = 0.45: brighter at the centres than between them, the scan-line ripple.
+  const Frame<float> out = spread_spots(Frame<float>(20, 20, 1, 1.0f), 5, 0.45);
+  EXPECT_GT(out.at(52, 52), 1.0f);  // a pixel centre (scale 5: sample 2 of 5)
+  EXPECT_LT(out.at(50, 50), 1.0f);  // near a pixel corner
 }
 
 TEST(SpotProfile, ALonePixelIsAGaussianOfTheGivenSigma) {
@@ -24,13 +33,14 @@ TEST(SpotProfile, ALonePixelIsAGaussianOfTheGivenSigma) {
   const int scale = 5;
   const Frame<float> out = spread_spots(one, scale, sigma);
   const double peak = out.at(7 * scale + 2, 7 * scale + 2);
-  EXPECT_NEAR(peak, lone_spot_peak(sigma), 1e-6);
+  EXPECT_NEAR(peak, spot_peak(sigma, scale), 1e-6);
+  EXPECT_NEAR(peak, 1.0 / (2 * M_PI * sigma * sigma), 1e-3);
   // One pitch to the right: exp(−1/2σ²) of the peak.
   EXPECT_NEAR(out.at(8 * scale + 2, 7 * scale + 2) / peak, std::exp(-1.0 / (2 * sigma * sigma)), 1e-5);
-  // Light is conserved: the picture's total equals the spot's integral 2πσ²·peak (per pitch²).
+  // Light is conserved: the samples add up to one pitch² of luminance 1.
   double total = 0;
   for (float v : out.samples()) total += v;
-  EXPECT_NEAR(total / (scale * scale), 2 * M_PI * sigma * sigma * peak, 1e-3);
+  EXPECT_NEAR(total / (scale * scale), 1.0, 1e-4);
 }
 
 TEST(SpotProfile, NeighboursAddInLinearLight) {
@@ -39,15 +49,14 @@ TEST(SpotProfile, NeighboursAddInLinearLight) {
   a.at(4, 1) = 1.0f;
   b.at(5, 1) = 1.0f;
   both.at(4, 1) = both.at(5, 1) = 1.0f;
-  const int scale = 2;
+  const int scale = 3;
   const Frame<float> sa = spread_spots(a, scale, sigma), sb = spread_spots(b, scale, sigma),
                      s2 = spread_spots(both, scale, sigma);
   for (size_t i = 0; i < s2.samples().size(); ++i) {
     EXPECT_NEAR(s2.samples()[i], sa.samples()[i] + sb.samples()[i], 1e-6);
   }
   // At a lit pixel's centre: its own peak plus its neighbour's spot one pitch away.
-  const Frame<float> centres = spread_spots(both, 1, sigma);
-  EXPECT_NEAR(centres.at(4, 1), lone_spot_peak(sigma) * (1 + std::exp(-1.0 / (2 * sigma * sigma))), 1e-6);
+  EXPECT_NEAR(s2.at(4 * scale + 1, 4), spot_peak(sigma, scale) * (1 + std::exp(-1.0 / (2 * sigma * sigma))), 1e-6);
 }
 
 TEST(SpotProfile, RejectsBadSigma) {

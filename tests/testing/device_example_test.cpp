@@ -16,6 +16,7 @@
 namespace phosphor {
 namespace {
 
+using testing::HasCrc32;
 using testing::MatchesGolden;
 using testing::MatchesPattern;
 
@@ -35,6 +36,9 @@ TEST(DeviceExample, RampOnSsd1306MatchesTheGolden) {
   panel.load_framebuffer(encode(oled, levels));
 
   EXPECT_THAT(panel.framebuffer(), MatchesGolden(oled, golden("ssd1306_ramp.pgm")));
+  // The same 1024 bytes as a CRC-32 (vkms/IGT style): cheap, golden-file free, and it
+  // pins the byte layout too (pages, bit order), not only the pixels.
+  EXPECT_THAT(panel.framebuffer(), HasCrc32(0xe15aaf71));
 }
 
 TEST(DeviceExample, AGlyphOnATinyPanelMatchesItsPicture) {
