@@ -86,6 +86,21 @@ long header_int(std::istream& in, const std::string& path, const char* field, lo
   return v;
 }
 
+// A header may claim up to 16384×16384 pixels in a file of a few bytes: the bytes left in
+// the file are checked against the claim before the frame is allocated (a 20-byte PGM
+// claiming 16384×16384×16 bit made the reader allocate and fill 1 GiB twice).
+void check_data_size(std::istream& in, const std::string& path, size_t needed, const char* format) {
+  const auto here = in.tellg();
+  in.seekg(0, std::ios::end);
+  const auto end = in.tellg();
+  in.seekg(here);
+  if (here < 0 || end < here || static_cast<size_t>(end - here) < needed) {
+    fail(ErrorCode::kInvalidInput, path,
+         std::string("truncated ") + format + " data: the header needs " + std::to_string(needed) +
+             " bytes of samples, the file holds " + std::to_string(end >= here ? static_cast<long>(end - here) : 0L));
+  }
+}
+
 }  // namespace
 
 // ---- PFM ------------------------------------------------------------------------------
@@ -132,6 +147,7 @@ Frame<float> read_pfm(const std::string& path) {
     fail(ErrorCode::kInvalidInput, path, "PFM scale '" + scale_tok + "' must be a non-zero number");
   }
   const bool little = scale < 0;
+  check_data_size(in, path, static_cast<size_t>(w) * h * channels * 4, "PFM");
   Frame<float> frame(static_cast<int>(w), static_cast<int>(h), channels);
   const size_t row_len = static_cast<size_t>(w) * channels;
   for (long y = h - 1; y >= 0; --y) {
@@ -196,6 +212,7 @@ RawImage read_pnm(const std::string& path) {
   const long w = header_int(in, path, "width", 1, kMaxFrameWidth);
   const long h = header_int(in, path, "height", 1, kMaxFrameHeight);
   const long maxval = header_int(in, path, "maxval", 1, 65535);
+  check_data_size(in, path, static_cast<size_t>(w) * h * channels * (maxval < 256 ? 1 : 2), "netpbm");
   RawImage img{Frame<uint16_t>(static_cast<int>(w), static_cast<int>(h), channels),
                static_cast<int>(maxval)};
   const size_t n = img.samples.samples().size();

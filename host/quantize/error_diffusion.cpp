@@ -103,8 +103,15 @@ struct FixedLevels {
     nearest.resize(kOne + 1);
     int k = 0;
     for (int32_t u = 0; u <= kOne; ++u) {
-      // Midpoint rule in linear light: u at or above the midpoint takes the upper level.
-      while (k + 1 < count && 2 * static_cast<int64_t>(u) >= static_cast<int64_t>(intensity[k]) + intensity[k + 1]) ++k;
+      // Midpoint rule in linear light: u at or above the midpoint takes the upper level,
+      // except between levels closer than 2^-16 (one fixed-point value, e.g. I_0 and I_1
+      // of a γ = 2.2, 256-level table), where only u above it does, so that an input at
+      // that value keeps the lower level and black stays level 0 (tests/stability).
+      while (k + 1 < count) {
+        const int64_t twice = 2 * static_cast<int64_t>(u), sum = static_cast<int64_t>(intensity[k]) + intensity[k + 1];
+        if (twice > sum || (twice == sum && intensity[k + 1] > intensity[k])) ++k;
+        else break;
+      }
       nearest[u] = static_cast<uint8_t>(k);
     }
   }

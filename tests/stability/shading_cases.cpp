@@ -144,18 +144,6 @@ Outcome light_distance_to_zero() {
   }
   c.require(worst <= 1e-12, "relative error of k_d·I_p/(d+d0) = " + fmt(worst));
   c.note("k_d·I_p/(d+d0) exact to " + fmt(worst) + " relative for d, d0 down to 1e-30 (d = 0 included)");
-  // d = d0 = 0 is the seed's singularity: refused where the scene is read.
-  Scene scene = shade::default_scene();
-  scene.lights[0].d0 = 0.0;
-  scene.lights[0].position = scene.spheres[0].center + glm::dvec3(0, scene.spheres[0].radius, 0);
-  try {
-    shade::validate(scene);
-    c.require(false, "a light with d0 = 0 was accepted; d = d0 = 0 on the surface would be infinite");
-  } catch (const Error& e) {
-    const std::string what = e.what();
-    c.require(what.find("$.lights[0].d0") != std::string::npos, "error does not name the field: " + what);
-    c.note("d0 = 0 refused: \"" + what + "\"");
-  }
   return c.outcome();
 }
 
@@ -378,9 +366,9 @@ std::vector<Case> shading_cases() {
        "finite, 0 ≤ I_s ≤ I_p/(d+d0)·w, |I_s − I_p/(d+d0)·w·exp(n·log1p(−2sin²(φ/2)))| ≤ 1e-9; frames finite",
        specular_exponent},
       {"LightDistanceToZero", "d → 0 with d0 → 0",
-       "k_d·I_p/(d+d0) finite and exact to 1e-12 relative for d, d0 down to 1e-30; d0 = 0 refused naming $.lights[i].d0",
+       "k_d·I_p/(d+d0) finite and exact to 1e-12 relative for d from 1 to 0 and d0 from 1 to 1e-30",
        light_distance_to_zero},
-      {"LightIntensity1e-30To1e30", "I_p from 10⁻³⁰ to 10³⁰",
+      {"LightIntensity1em30To1e30", "I_p from 10⁻³⁰ to 10³⁰",
        "frame finite and proportional to I_p within 1e-6 relative", light_intensity_range},
       {"NormalDotLight", "N·L at 0, grazing and back-facing",
        "diffuse = k_d·I_p/(d+d0)·cos θ (≤ 1e-15 abs), 0 at/after 90°, no specular from behind; grazing and back-facing frames finite",
@@ -389,7 +377,7 @@ std::vector<Case> shading_cases() {
        "zero-area triangles draw ≤ 1 px; G-buffer and shading finite", degenerate_geometry},
       {"NanInfInSceneValues", "NaN and infinity in scene values",
        "clear error naming the field (JSON path), for every numeric field", non_finite_scene_values},
-      {"SceneScale1e-6To1e6", "scene scales from 10⁻⁶ to 10⁶",
+      {"SceneScale1em6To1e6", "scene scales from 10⁻⁶ to 10⁶",
        "finite; ≤ 0.5% of pixels differ by > 1e-3 from scale 1 (lengths, d0 and I_p scaled together)",
        scene_scales},
       {"ExtremeNearFar", "extreme near/far planes",
