@@ -11,16 +11,34 @@
 #include "host/shade/raster.h"
 #include "host/shade/renderer.h"
 #include "host/shade/scene_json.h"
+#include "host/shade/scene_validate.h"
 #include "tests/stability/stability_case.h"
+
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
 
 namespace phosphor::stability {
 
 namespace {
 
+using shade::LightSample;
 using shade::Material;
-using shade::PointLight;
 using shade::Scene;
 using shade::SurfacePoint;
+
+// A material of the seed's model: grey k_d, constant w, exponent n.
+Material material(double kd, double w, double n) {
+  Material m;
+  m.kd = shade::Rgb(kd);
+  m.specular.kind = shade::SpecularCurve::Kind::kConstant;
+  m.specular.constant = w;
+  m.exponent = n;
+  return m;
+}
+LightSample point(glm::dvec3 position, double intensity, double d0) {
+  return LightSample{position, false, shade::Rgb(intensity), d0};
+}
 
 struct FrameStats {
   bool finite = true;
@@ -76,6 +94,9 @@ Scene scaled_scene(double s) {
     l.position *= s;
     l.d0 *= s;
     l.intensity *= s;
+    l.radius *= s;
+    l.edge_u *= s;
+    l.edge_v *= s;
   }
   for (auto& sp : scene.spheres) {
     sp.center *= s;
@@ -92,12 +113,12 @@ constexpr int kW = 96, kH = 72;  // small frames keep the suite fast under ASan
 
 Outcome specular_exponent() {
   Checker c;
-  const Material m{"m", 0.0, 1.0, 1.0};
+  const Material m = material(0.0, 1.0, 1.0);
   // Surface at the origin facing +y, light along (-1, 1, 0): the mirror direction R is
   // (1, 1, 0)/√2; the eye sits at angle φ from R, in the xy plane, at distance 3.
   const SurfacePoint p{{0, 0, 0}, {0, 1, 0}};
-  const PointLight light{{-std::sqrt(2.0), std::sqrt(2.0), 0}, 1.0, 1.0};
-  const double attenuation = light.intensity / (2.0 + light.d0);
+  const LightSample light = point({-std::sqrt(2.0), std::sqrt(2.0), 0}, 1.0, 1.0);
+  const double attenuation = 1.0 / (2.0 + light.d0);
   double worst = 0;
   for (double n : {0.0, 0.5, 1.0, 10.0, 1e3, 1e5, 1e6}) {
     Material mn = m;
@@ -105,7 +126,7 @@ Outcome specular_exponent() {
     for (double phi : {0.0, 1e-6, 1e-4, 1e-3, 0.01, 0.1, 0.5, 0.785}) {
       const double a = std::numbers::pi / 4 - phi;  // angle of the eye above the +x axis
       const glm::dvec3 eye{3 * std::cos(a), 3 * std::sin(a), 0};
-      const double s = shade::specular_term(mn, light, p, eye);
+      const double s = shade::specular_term(mn, light, p, eye).r;
       // cosⁿφ without cancellation: cos φ = 1 - 2 sin²(φ/2).
       const double sh = std::sin(phi / 2);
       const double ref = attenuation * std::exp(n * std::log1p(-2 * sh * sh));
@@ -128,32 +149,63 @@ Outcome specular_exponent() {
 
 Outcome light_distance_to_zero() {
   Checker c;
-  const Material m{"m", 0.8, 0.5, 10.0};
+  const Material m = material(0.8, 0.5, 10.0);
   const SurfacePoint p{{0, 0, 0}, {0, 1, 0}};
   double worst = 0;
-  for (double d0 : {1.0, 1e-3, 1e-6, 1e-12, 1e-30}) {
-    for (double d : {1.0, 1e-3, 1e-6, 1e-12, 1e-30, 0.0}) {
-      const PointLight light{{0, d, 0}, 1.0, d0};
-      const double diffuse = shade::diffuse_term(m, light, p);
-      const double expected = m.kd * light.intensity / (d + d0);
-      c.require(std::isfinite(diffuse), "d=" + fmt(d) + " d0=" + fmt(d0) + ": diffuse not finite");
-      c.require(std::isfinite(shade::specular_term(m, light, p, {0, 5, 0})),
-                "d=" + fmt(d) + " d0=" + fmt(d0) + ": specular not finite");
+  for (double d0 : {1.0, 1e-3, 1e-6, 1e-12, 1e-30, 0.0}) {
+    for (double d : {1.0, 1e-3, 1e-6, 1e-12, 1e-30, 1e-300, 0.0}) {
+      const LightSample light = point({0, d, 0}, 1.0, d0);
+      const double diffuse = shade::diffuse_term(m, light, p).r;
+      const double spec = shade::specular_term(m, light, p, {0, 5, 0}).r;
+      c.require(std::isfinite(diffuse) && diffuse >= 0, "d=" + fmt(d) + " d0=" + fmt(d0) + ": diffuse " + fmt(diffuse));
+      c.require(std::isfinite(spec) && spec >= 0, "d=" + fmt(d) + " d0=" + fmt(d0) + ": specular " + fmt(spec));
+      if (d == 0.0) {
+        // The light sits on the point: L has no direction, the sample adds nothing.
+        c.require(diffuse == 0.0, "d = 0: diffuse " + fmt(diffuse));
+        continue;
+      }
+      if (d + d0 < 1e-300) continue;  // below the documented floor of d + d0 (checked by the frame below)
+      const double expected = 0.8 / (d + d0);
       worst = std::max(worst, std::abs(diffuse - expected) / expected);
     }
   }
   c.require(worst <= 1e-12, "relative error of k_d·I_p/(d+d0) = " + fmt(worst));
-  c.note("k_d·I_p/(d+d0) exact to " + fmt(worst) + " relative for d, d0 down to 1e-30 (d = 0 included)");
+  c.note("k_d·I_p/(d+d0) exact to " + fmt(worst) + " relative for d from 1 to 1e-300, d0 from 1 to 0; "
+         "d = 0 adds nothing");
+  // The light touching the sphere's top with d0 = 0, at the largest I_p: intensities far
+  // past the float range are stored as the largest float and counted, never inf or NaN.
+  for (double d0 : {0.0, 1e-30}) {
+    Scene scene = shade::default_scene();
+    scene.lights = {shade::point_light(scene.spheres[0].center + glm::dvec3(0, scene.spheres[0].radius, 0),
+                                       shade::kMaxIntensity, d0),
+                    shade::point_light({1.2, 1e-300, 1.2}, shade::kMaxIntensity, d0)};  // on the floor
+    for (auto& mat : scene.materials) mat.kd = shade::Rgb(shade::kMaxReflectivity);
+    shade::RenderStats st;
+    const Frame<float> f = shade::render(scene, kW, kH, {}, &st);
+    const FrameStats fs = stats(f);
+    c.require(fs.finite && fs.non_negative, "light on the surface, d0 = " + fmt(d0) + ": NaN/inf/negative");
+    c.note("lights on the sphere and the floor, I_p = 1e30, k_d = 1e6, d0 = " + fmt(d0) + ": frame finite");
+  }
+  // 1500 such lights sum past the float range (≈ 3.4e38) on every lit pixel.
+  Scene bright = shade::default_scene();
+  bright.lights.assign(1500, shade::point_light(bright.lights[0].position, shade::kMaxIntensity, 0.0));
+  for (auto& mat : bright.materials) mat.kd = shade::Rgb(shade::kMaxReflectivity);
+  shade::RenderStats st;
+  const FrameStats fs = stats(shade::render(bright, kW, kH, {}, &st));
+  c.require(fs.finite && fs.non_negative, "1500 lights of 1e30: NaN/inf/negative");
+  c.require(st.replaced_nonfinite > 0, "1500 lights of 1e30 did not pass the float range");
+  c.note("1500 lights of 1e30 on k_d = 1e6: " + std::to_string(st.replaced_nonfinite) +
+         " pixels past the float range stored as FLT_MAX, counted");
   return c.outcome();
 }
 
 Outcome light_intensity_range() {
   Checker c;
   Scene base = shade::default_scene();
-  base.ambient = 0.0;  // so that the frame is proportional to I_p
+  base.ambient = shade::Rgb(0.0);  // so that the frame is proportional to I_p
   const Frame<float> unit = shade::render(base, kW, kH);
   double worst = 0;
-  for (double ip : {1e-30, 1e-20, 1e-10, 1.0, 1e10, 1e20, 1e30}) {
+  for (double ip : {1e-30, 1e-20, 1e-10, 1.0, 1e10, 1e20, 1e29}) {  // 1e29·3.5: near the 1e30 limit
     Scene s = base;
     s.lights[0].intensity = ip * base.lights[0].intensity;
     const Frame<float> f = shade::render(s, kW, kH);
@@ -171,15 +223,15 @@ Outcome light_intensity_range() {
 
 Outcome normal_dot_light() {
   Checker c;
-  const Material m{"m", 1.0, 1.0, 5.0};
+  const Material m = material(1.0, 1.0, 5.0);
   const SurfacePoint p{{0, 0, 0}, {0, 1, 0}};
   const glm::dvec3 eye{0, 5, 5};
   double worst = 0;
   for (double deg : {0.0, 45.0, 89.0, 89.999999, 90.0, 90.000001, 135.0, 180.0}) {
     const double t = deg * std::numbers::pi / 180;
-    const PointLight light{{2 * std::sin(t), 2 * std::cos(t), 0}, 1.0, 0.0};
-    const double diffuse = shade::diffuse_term(m, light, p);
-    const double spec = shade::specular_term(m, light, p, eye);
+    const LightSample light = point({2 * std::sin(t), 2 * std::cos(t), 0}, 1.0, 0.0);
+    const double diffuse = shade::diffuse_term(m, light, p).r;
+    const double spec = shade::specular_term(m, light, p, eye).r;
     c.require(std::isfinite(diffuse) && std::isfinite(spec), fmt(deg) + "°: not finite");
     c.require(diffuse >= 0 && spec >= 0, fmt(deg) + "°: negative term");
     if (deg >= 90.0) {
@@ -213,48 +265,63 @@ Outcome degenerate_geometry() {
   Checker c;
   const Scene scene = shade::default_scene();
   const glm::dmat4 vp = shade::view_projection(scene.camera, kW, kH);
-  auto draw = [&](shade::Mesh mesh) {
-    shade::GBuffer g(kW, kH);
-    shade::rasterize({mesh}, vp, g);
+  auto draw = [&](const shade::Mesh& mesh) {
+    const shade::Geometry g = shade::geometry_of({mesh});
+    std::vector<uint32_t> tris(g.triangle_count());
+    for (uint32_t i = 0; i < tris.size(); ++i) tris[i] = i;
+    shade::RasterJob job;
+    job.geometry = &g;
+    job.triangles = &tris;
+    job.view_projection = vp;
+    shade::VisibilityBuffer vb;
+    vb.reset(kW, kH);
+    shade::rasterize(job, vb);
     size_t drawn = 0;
     bool finite = true;
-    for (size_t i = 0; i < g.material.size(); ++i) {
-      if (g.material[i] < 0) continue;
+    for (size_t i = 0; i < vb.triangle.size(); ++i) {
+      if (vb.triangle[i] == shade::kNoTriangle) continue;
       ++drawn;
-      finite = finite && std::isfinite(g.depth[i]) && std::isfinite(g.position[i].x) &&
-               std::isfinite(g.position[i].y) && std::isfinite(g.position[i].z) &&
-               std::isfinite(g.normal[i].x) && std::isfinite(g.normal[i].y) && std::isfinite(g.normal[i].z);
+      finite = finite && std::isfinite(vb.depth[i]) && std::isfinite(vb.b1[i]) && std::isfinite(vb.b2[i]);
     }
     return std::pair{drawn, finite};
   };
   const glm::dvec3 a{0, 1, 0}, b{1, 1, 0}, up{0, 1, 0}, zero{0, 0, 0};
-  shade::Mesh point{{a, a, a}, {up, up, up}, {0, 1, 2}, 0};
-  shade::Mesh line{{a, b, 0.5 * (a + b)}, {up, up, up}, {0, 1, 2}, 0};
-  shade::Mesh sliver{{a, b, a + glm::dvec3(0, 1e-20, 0)}, {up, up, up}, {0, 1, 2}, 0};
-  shade::Mesh at_eye{{scene.camera.eye, b, a + glm::dvec3(0, 1, 0)}, {up, up, up}, {0, 1, 2}, 0};
-  shade::Mesh zero_normals{{{-1, 0.2, 0}, {1, 0.2, 0}, {0, 1.5, 0}}, {zero, zero, zero}, {0, 1, 2}, 0};
-  for (auto& [name, mesh, may_draw] :
-       {std::tuple{"three equal vertices", point, false}, std::tuple{"collinear vertices", line, false},
-        std::tuple{"1e-20 sliver", sliver, false}, std::tuple{"vertex at the eye", at_eye, true},
-        std::tuple{"zero normals", zero_normals, true}}) {
+  const shade::Mesh point_mesh{{a, a, a}, {up, up, up}, {0, 1, 2}, 0, false};
+  const shade::Mesh line{{a, b, 0.5 * (a + b)}, {up, up, up}, {0, 1, 2}, 0, false};
+  const shade::Mesh sliver{{a, b, a + glm::dvec3(0, 1e-20, 0)}, {up, up, up}, {0, 1, 2}, 0, false};
+  const shade::Mesh at_eye{{scene.camera.eye, b, a + glm::dvec3(0, 1, 0)}, {up, up, up}, {0, 1, 2}, 0, false};
+  for (const auto& [name, mesh, may_draw] :
+       {std::tuple{"three equal vertices", point_mesh, false}, std::tuple{"collinear vertices", line, false},
+        std::tuple{"1e-20 sliver", sliver, false}, std::tuple{"vertex at the eye", at_eye, true}}) {
     const auto [drawn, finite] = draw(mesh);
-    c.require(finite, std::string(name) + ": NaN/inf in the G-buffer");
+    c.require(finite, std::string(name) + ": NaN/inf in the visibility buffer");
     if (!may_draw) c.require(drawn <= 1, std::string(name) + ": drew " + std::to_string(drawn) + " pixels");
   }
   // A zero normal reaching the lighting gives no directional light, not NaN.
   const SurfacePoint p{{0, 0, 0}, zero};
-  const PointLight light{{0, 2, 0}, 1.0, 1.0};
-  const Material m{"m", 0.8, 0.5, 10};
-  c.require(std::isfinite(shade::intensity(m, {&light, 1}, 0.1, p, {0, 3, 3})), "zero normal: not finite");
+  const Material m = material(0.8, 0.5, 10);
+  c.require(std::isfinite(shade::intensity(m, {point({0, 2, 0}, 1.0, 1.0)}, shade::Rgb(0.1), p, {0, 3, 3}).r),
+            "zero normal: not finite");
+  // Through the whole renderer: an OBJ file whose faces are degenerate and whose normals
+  // are zero vectors, next to a good triangle.
+  const std::string obj = std::filesystem::temp_directory_path() /
+                          ("phosphor-stability-" + std::to_string(getpid()) + ".obj");
+  std::ofstream(obj) << "v -1 0.2 0\nv 1 0.2 0\nv 0 1.5 0\nv 2 0.2 0\nvn 0 0 0\n"
+                        "f 1//1 2//1 3//1\nf 3//1 3//1 3//1\nf 1//1 2//1 4//1\n";
+  Scene with_obj = shade::default_scene();
+  with_obj.meshes.push_back(shade::MeshObject{obj, glm::dvec3(0, 0, 1), 1.0, 0});
+  const FrameStats st = stats(shade::render(with_obj, kW, kH));
+  std::filesystem::remove(obj);
+  c.require(st.finite && st.non_negative, "OBJ with degenerate faces and zero normals: NaN/inf/negative");
   for (double tiny : {1e-300, 1e-150, 1e-30}) {
     Scene s = shade::default_scene();
     s.spheres[0].radius = tiny;
     s.planes[0].half_size = tiny;
-    const FrameStats st = stats(shade::render(s, kW, kH));
-    c.require(st.finite && st.non_negative, "sphere radius / plane size " + fmt(tiny) + ": NaN/inf/negative");
+    const FrameStats ts = stats(shade::render(s, kW, kH));
+    c.require(ts.finite && ts.non_negative, "sphere radius / plane size " + fmt(tiny) + ": NaN/inf/negative");
   }
-  c.note("zero-area triangles draw at most 1 px, G-buffer finite; zero normals shade finite; "
-         "objects of size 1e-300 render finite");
+  c.note("zero-area triangles draw at most 1 px, visibility buffer finite; zero normals shade finite; "
+         "an OBJ with degenerate faces and zero normals and objects of size 1e-300 render finite");
   return c.outcome();
 }
 
@@ -271,12 +338,12 @@ Outcome non_finite_scene_values() {
       {"$.camera.fov_y_degrees", [](Scene& s, double v) { s.camera.fov_y_degrees = v; }},
       {"$.camera.near", [](Scene& s, double v) { s.camera.near_plane = v; }},
       {"$.camera.far", [](Scene& s, double v) { s.camera.far_plane = v; }},
-      {"$.ambient", [](Scene& s, double v) { s.ambient = v; }},
-      {"$.materials[1].kd", [](Scene& s, double v) { s.materials[1].kd = v; }},
-      {"$.materials[1].specular", [](Scene& s, double v) { s.materials[1].specular = v; }},
+      {"$.ambient", [](Scene& s, double v) { s.ambient.g = v; }},
+      {"$.materials[1].kd", [](Scene& s, double v) { s.materials[1].kd.r = v; }},
+      {"$.materials[1].specular", [](Scene& s, double v) { s.materials[1].specular.constant = v; }},
       {"$.materials[1].exponent", [](Scene& s, double v) { s.materials[1].exponent = v; }},
       {"$.lights[0].position", [](Scene& s, double v) { s.lights[0].position.z = v; }},
-      {"$.lights[0].intensity", [](Scene& s, double v) { s.lights[0].intensity = v; }},
+      {"$.lights[0].intensity", [](Scene& s, double v) { s.lights[0].intensity.b = v; }},
       {"$.lights[0].d0", [](Scene& s, double v) { s.lights[0].d0 = v; }},
       {"$.spheres[0].center", [](Scene& s, double v) { s.spheres[0].center.x = v; }},
       {"$.spheres[0].radius", [](Scene& s, double v) { s.spheres[0].radius = v; }},
@@ -366,15 +433,15 @@ std::vector<Case> shading_cases() {
        "finite, 0 ≤ I_s ≤ I_p/(d+d0)·w, |I_s − I_p/(d+d0)·w·exp(n·log1p(−2sin²(φ/2)))| ≤ 1e-9; frames finite",
        specular_exponent},
       {"LightDistanceToZero", "d → 0 with d0 → 0",
-       "k_d·I_p/(d+d0) finite and exact to 1e-12 relative for d from 1 to 0 and d0 from 1 to 1e-30",
+       "k_d·I_p/(d+d0) finite and exact to 1e-12 relative for d down to 1e-300 and d0 down to 0; lights on the surfaces with d0 = 0 at I_p = 1e30, k_d = 1e6: frame finite (values past the float range stored as FLT_MAX and counted)",
        light_distance_to_zero},
       {"LightIntensity1em30To1e30", "I_p from 10⁻³⁰ to 10³⁰",
-       "frame finite and proportional to I_p within 1e-6 relative", light_intensity_range},
+       "frame finite and proportional to I_p within 1e-6 relative (1e-30 to 3.5e29, under the 1e30 limit)", light_intensity_range},
       {"NormalDotLight", "N·L at 0, grazing and back-facing",
        "diffuse = k_d·I_p/(d+d0)·cos θ (≤ 1e-15 abs), 0 at/after 90°, no specular from behind; grazing and back-facing frames finite",
        normal_dot_light},
       {"DegenerateTrianglesZeroNormals", "degenerate triangles and zero-length normals",
-       "zero-area triangles draw ≤ 1 px; G-buffer and shading finite", degenerate_geometry},
+       "zero-area triangles draw ≤ 1 px; visibility buffer, shading and frames (OBJ with degenerate faces, zero normals) finite", degenerate_geometry},
       {"NanInfInSceneValues", "NaN and infinity in scene values",
        "clear error naming the field (JSON path), for every numeric field", non_finite_scene_values},
       {"SceneScale1em6To1e6", "scene scales from 10⁻⁶ to 10⁶",
