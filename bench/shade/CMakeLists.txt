@@ -19,3 +19,8 @@ if(PHOSPHOR_EGL_LIB AND PHOSPHOR_OPENGL_LIB)
 else()
   message(STATUS "bench: libEGL/libOpenGL not found; shade_llvmpipe_peer not built (bash bench/shade/run.sh installs them)")
 endif()
+
+add_executable(shade_scene_to_pfm scene_to_pfm.cpp)
+target_link_libraries(shade_scene_to_pfm PRIVATE phosphor::shade)
+target_include_directories(shade_scene_to_pfm PRIVATE ${PROJECT_SOURCE_DIR})
+phosphor_target_defaults(shade_scene_to_pfm)

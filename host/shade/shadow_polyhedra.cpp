@@ -45,7 +45,9 @@ ShadowPolyhedra::ShadowPolyhedra(const Geometry& g, const std::vector<uint32_t>&
     // Closed solids: the triangles facing the light bound every shadow they cast.
     if (g.objects[g.triangle_object[id]].closed && !(toward > 0)) continue;
     if (toward == 0) continue;  // the light lies in its plane: the polyhedron is flat
-    triangles_.push_back({v0, v1 - v0, v2 - v0, n / len, id, g.triangle_object[id]});
+    Tri t{v0, v1 - v0, v2 - v0, (toward > 0 ? 1.0 : -1.0) * n / len, {}, {}, 0.0, id, g.triangle_object[id]};
+    precompute(t);
+    triangles_.push_back(t);
   }
   const size_t count = triangles_.size();
   if (light.directional) {
@@ -62,9 +64,9 @@ ShadowPolyhedra::ShadowPolyhedra(const Geometry& g, const std::vector<uint32_t>&
     }
     lo_ = lo;
     span_ = glm::max(hi - lo, glm::dvec2(1e-300));
-    grid_ = std::clamp(static_cast<int>(std::sqrt(static_cast<double>(count)) * 1.5), 8, 512);
+    grid_ = std::clamp(static_cast<int>(std::sqrt(static_cast<double>(count)) * 3.0), 8, 1024);
   } else {
-    grid_ = std::clamp(static_cast<int>(std::sqrt(count / 6.0) * 1.5), 8, 256);
+    grid_ = std::clamp(static_cast<int>(std::sqrt(count / 6.0) * 3.0), 8, 384);
   }
   const int g2 = grid_ * grid_;
   const size_t cells = light.directional ? static_cast<size_t>(g2) : 6 * static_cast<size_t>(g2);
@@ -165,33 +167,30 @@ int ShadowPolyhedra::cell_of(const glm::dvec3& p) const {
   return k * grid_ * grid_ + cell_index(f.z / f.x, grid_) * grid_ + cell_index(f.y / f.x, grid_);
 }
 
-bool ShadowPolyhedra::inside(const Tri& t, const glm::dvec3& p) const {
+void ShadowPolyhedra::precompute(Tri& t) const {
   const glm::dvec3& L = light_.position;
-  // Behind the triangle's plane, seen from the light?
-  const double s_p = glm::dot(t.n, p - t.v0);
-  const double s_l = light_.directional ? glm::dot(t.n, L) : glm::dot(t.n, L - t.v0);
-  if (s_l > 0 ? !(s_p < -tolerance_) : !(s_p > tolerance_)) return false;
-  // Inside the three side planes through the light and each edge?
-  const glm::dvec3 v1 = t.v0 + t.e1, v2 = t.v0 + t.e2;
-  const glm::dvec3 v[3] = {t.v0, v1, v2};
-  double sign = 0;
+  t.plane_offset = glm::dot(t.n, t.v0);
+  const glm::dvec3 v[3] = {t.v0, t.v0 + t.e1, t.v0 + t.e2};
   for (int e = 0; e < 3; ++e) {
     const glm::dvec3& a = v[e];
     const glm::dvec3& b = v[(e + 1) % 3];
     const glm::dvec3& c = v[(e + 2) % 3];
-    glm::dvec3 side;
-    double sp, sc;
-    if (light_.directional) {
-      side = glm::cross(b - a, L);
-      sp = glm::dot(side, p - a);
-      sc = glm::dot(side, c - a);
-    } else {
-      side = glm::cross(a - L, b - L);
-      sp = glm::dot(side, p - L);
-      sc = glm::dot(side, c - L);
-    }
-    if (sign == 0) sign = sc > 0 ? 1.0 : -1.0;
-    if (sp * sign < 0) return false;  // inclusive: rays through shared edges do not leak
+    // The plane through the edge and the light (a direction, for a directional light).
+    glm::dvec3 side = light_.directional ? glm::cross(b - a, L) : glm::cross(a - L, b - L);
+    const glm::dvec3 base = light_.directional ? a : L;
+    if (glm::dot(side, c - base) < 0) side = -side;
+    t.side[e] = side;
+    t.side_offset[e] = glm::dot(side, base);
+  }
+}
+
+bool ShadowPolyhedra::inside(const Tri& t, const glm::dvec3& p) const {
+  // Behind the triangle's plane, seen from the light (the light is on the + side)?
+  if (!(glm::dot(t.n, p) - t.plane_offset < -tolerance_)) return false;
+  // Inside the three side planes through the light and each edge? Inclusive, so rays
+  // through shared edges do not leak.
+  for (int e = 0; e < 3; ++e) {
+    if (glm::dot(t.side[e], p) < t.side_offset[e]) return false;
   }
   return true;
 }

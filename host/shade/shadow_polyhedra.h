@@ -30,10 +30,14 @@ class ShadowPolyhedra {
  private:
   struct Tri {
     glm::dvec3 v0, e1, e2;  // v0 and the edges to v1, v2
-    glm::dvec3 n;           // e1 × e2
+    glm::dvec3 n;           // unit normal, oriented so the light is on its positive side
+    glm::dvec3 side[3];     // side-plane normals, oriented so the inside is positive
+    double side_offset[3];  // inside: dot(side[k], p) ≥ side_offset[k]
+    double plane_offset;    // dot(n, v0)
     uint32_t id;
     uint32_t object;
   };
+  void precompute(Tri& t) const;
   bool inside(const Tri& t, const glm::dvec3& p) const;
   int cell_of(const glm::dvec3& p) const;
 
