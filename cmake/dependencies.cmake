@@ -17,3 +17,5 @@ if(PHOSPHOR_BUILD_TESTS OR PHOSPHOR_BUILD_BENCH)
   pkg_check_modules(UMOCKDEV REQUIRED IMPORTED_TARGET umockdev-1.0)
 endif()
 find_package(tinyobjloader REQUIRED)
+# Optional: the live SDL2 window of `phosphor view` (scripts/packages/display.txt).
+pkg_check_modules(SDL2 IMPORTED_TARGET sdl2)

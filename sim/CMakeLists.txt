@@ -16,3 +16,11 @@ phosphor_target_defaults(phosphor_sim)
 
 add_subdirectory(bridge)
 add_subdirectory(hid)
+
+# The live window for `phosphor view`, only where SDL2 is installed.
+if(SDL2_FOUND)
+  add_library(phosphor_sim_window window/screen_window.cpp)
+  add_library(phosphor::sim_window ALIAS phosphor_sim_window)
+  target_link_libraries(phosphor_sim_window PUBLIC phosphor::driver PRIVATE PkgConfig::SDL2)
+  phosphor_target_defaults(phosphor_sim_window)
+endif()

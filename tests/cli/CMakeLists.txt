@@ -12,3 +12,13 @@ phosphor_test(quantize_pipeline_test SOURCES quantize_pipeline_test.cpp
   LIBS phosphor::cli phosphor::io nlohmann_json::nlohmann_json)
 target_compile_definitions(quantize_pipeline_test PRIVATE PHOSPHOR_BIN="$<TARGET_FILE:phosphor>")
 add_dependencies(quantize_pipeline_test phosphor)
+
+# The live window, tested under Xvfb where SDL2 and xvfb-run are installed
+# (scripts/packages/display.txt).
+find_program(XVFB_RUN xvfb-run)
+if(TARGET phosphor::sim_window AND XVFB_RUN)
+  phosphor_test(view_test SOURCES view_test.cpp LIBS phosphor::io)
+  target_compile_definitions(view_test PRIVATE PHOSPHOR_BIN="$<TARGET_FILE:phosphor>"
+    XVFB_RUN="${XVFB_RUN}" PHOSPHOR_SOURCE="${PROJECT_SOURCE_DIR}")
+  add_dependencies(view_test phosphor)
+endif()

@@ -10,3 +10,7 @@ file(GLOB PHOSPHOR_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 add_executable(phosphor main.cpp command.cpp ${PHOSPHOR_COMMAND_SOURCES})
 target_link_libraries(phosphor PRIVATE phosphor::cli CLI11::CLI11)
 phosphor_target_defaults(phosphor)
+if(TARGET phosphor::sim_window)
+  target_link_libraries(phosphor PRIVATE phosphor::sim_window)
+  target_compile_definitions(phosphor PRIVATE PHOSPHOR_HAVE_SDL2=1)
+endif()

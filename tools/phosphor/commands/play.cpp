@@ -43,8 +43,11 @@ PHOSPHOR_COMMAND(35, [](CLI::App& app, int& exit_code) {
     LevelFrame previous;
     for (size_t i = 0; i < images->size(); ++i) {
       const Frame<float> image = load_linear_image((*images)[i], *linear, true);
-      const Frame<float> fitted = fit_to_display(image, d.width, d.height);
-      const LevelFrame levels = method.run(fitted, d.levels, o.quantize);
+      // Resolution-expanding cells make n×n device pixels of each image pixel (as in render).
+      const int n = method.expand;
+      const Frame<float> fitted = fit_to_display(image, (d.width + n - 1) / n, (d.height + n - 1) / n);
+      LevelFrame levels = method.run(fitted, d.levels, o.quantize);
+      if (n > 1) levels = quantize::crop(levels, d.width, d.height);
       // An e-paper driver writes the image it sent last into the previous plane.
       const bool two_plane = d.layout.order == MemoryOrder::kTwoPlane;
       const std::vector<uint8_t> fb = two_plane && i > 0 ? encode(d, levels, previous) : encode(d, levels);
