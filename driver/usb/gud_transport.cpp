@@ -39,7 +39,7 @@ std::string id_text(const DeviceIdentity& id) {
 
 GudTransport::GudTransport(LinkOpener opener, GudTransportOptions options)
     : opener_(std::move(opener)), options_(std::move(options)) {
-  name_ = options_.scheme;
+  name_ = options_.name.empty() ? options_.scheme : options_.name;
 }
 
 GudTransport::~GudTransport() {
@@ -100,7 +100,7 @@ Status GudTransport::connect_one(std::unique_ptr<UsbLink> link) {
   if (Status s = choose_format(info, format, spec); !s.ok()) return s;
   if (Status s = host->enable(info, format); !s.ok()) return s;
 
-  name_ = options_.scheme + ":" + id_text(link->identity());
+  name_ = options_.name.empty() ? options_.scheme + ":" + id_text(link->identity()) : options_.name;
   if (ever_connected_) {
     ++stats_.reconnects;
     needs_replay_ = true;

@@ -23,6 +23,7 @@ struct GudTransportOptions {
   GudTimeouts timeouts;
   bool allow_lz4 = true;
   std::string scheme = "usb";  // name() prefix: "usb", or "sim" for the in-process link
+  std::string name;            // name() itself when set; else "<scheme>:VID:PID"
 };
 
 struct GudTransportStats {

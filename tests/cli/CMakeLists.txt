@@ -2,6 +2,10 @@ phosphor_test(cli_test SOURCES demo_test.cpp presets_test.cpp
   LIBS phosphor::io phosphor::driver phosphor::sim nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_test PRIVATE PHOSPHOR_BIN="$<TARGET_FILE:phosphor>")
 add_dependencies(cli_test phosphor)
+# phosphor push / list devices through the real libusb on umockdev's emulated bus.
+phosphor_umockdev_test(cli_push_usb_test SOURCES push_usb_test.cpp LIBS phosphor::io phosphor::sim)
+target_compile_definitions(cli_push_usb_test PRIVATE PHOSPHOR_BIN="$<TARGET_FILE:phosphor>")
+add_dependencies(cli_push_usb_test phosphor)
 phosphor_test(report_runner_test SOURCES report_runner_test.cpp
   LIBS phosphor::cli nlohmann_json::nlohmann_json)
 phosphor_test(report_cli_test SOURCES report_test.cpp

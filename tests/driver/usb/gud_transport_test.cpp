@@ -6,6 +6,7 @@
 
 #include "driver/encode.h"
 #include "driver/frame_pump.h"
+#include "driver/presets.h"
 #include "sim/bridge/in_process_link.h"
 #include "sim/gud/gud_display.h"
 #include "sim/usb/fault_injector.h"
@@ -75,6 +76,17 @@ TEST(GudTransport, FrameArrivesBitIdenticalOnR1AndR8) {
     EXPECT_EQ(rig.transport->format(), spec.level_count() == 2 ? gud::kFormatR1 : gud::kFormatR8);
     EXPECT_EQ(rig.display().levels(), frame) << spec.name;
     // And the display model holds it in the display's own storage and layout.
+    EXPECT_EQ(decode(spec, rig.display().model().framebuffer()), frame) << spec.name;
+  }
+}
+
+TEST(GudTransport, EveryPresetReceivesTheFrameInItsOwnStorageAndLayout) {
+  for (const DisplaySpec& spec : display_presets()) {
+    Rig rig(config_for(spec), spec);
+    const LevelFrame frame = testing::test_pattern(spec.width, spec.height, spec.level_count(), 13);
+    const Status s = rig.transport->push(frame, full(frame));
+    ASSERT_TRUE(s.ok()) << spec.name << ": " << s.to_string();
+    EXPECT_EQ(rig.display().levels(), frame) << spec.name;
     EXPECT_EQ(decode(spec, rig.display().model().framebuffer()), frame) << spec.name;
   }
 }

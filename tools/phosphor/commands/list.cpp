@@ -1,9 +1,10 @@
-// list displays / list methods (issue 6 adds list devices here).
+// list displays / list devices / list methods.
 #include <cstdio>
 
 #include "driver/presets.h"
 #include "host/quantize/quantizer.h"
 #include "tools/phosphor/command.h"
+#include "tools/phosphor/push_target.h"
 
 namespace phosphor::cli {
 namespace {
@@ -20,6 +21,14 @@ PHOSPHOR_COMMAND(80, [](CLI::App& app, int& exit_code) {
     }
     exit_code = 0;
   });
+  list->add_subcommand("devices", "displays `phosphor push --to` can reach: USB (GUD), simulated, …")
+      ->callback([&exit_code] {
+        for (const PushScheme& scheme : push_schemes()) {
+          if (!scheme.list) continue;
+          for (const std::string& line : scheme.list()) std::printf("%s\n", line.c_str());
+        }
+        exit_code = 0;
+      });
   list->add_subcommand("methods", "quantizer methods")->callback([&exit_code] {
     for (const auto& m : quantize::methods()) {
       std::printf("%-24s %s\n", m.name.c_str(), m.description.c_str());

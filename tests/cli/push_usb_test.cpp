@@ -1,0 +1,122 @@
+// `phosphor push` and `phosphor list devices` as a user runs them, against a simulated GUD
+// display on umockdev's emulated bus: the phosphor process uses the real libusb, and the
+// display (answered from this test process) receives exactly what `--to sim:` shows.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "driver/presets.h"
+#include "io/image_io.h"
+#include "sim/bridge/umockdev_bridge.h"
+#include "sim/gud/gud_display.h"
+
+namespace phosphor {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandRun {
+  int code;
+  std::string out;
+};
+
+CommandRun phosphor(const std::string& args) {
+  const std::string cmd = std::string(PHOSPHOR_BIN) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return {-1, "popen failed"};
+  std::string out;
+  char buf[4096];
+  for (size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+class PushUsb : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = fs::temp_directory_path() / ("phosphor-push-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    // A grey ramp with a bright square: every level of a four-level display occurs.
+    std::ofstream pgm(dir / "in.pgm", std::ios::binary);
+    const int w = 160, h = 96;
+    pgm << "P5 " << w << " " << h << " 255\n";
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) pgm.put(static_cast<char>((x > 60 && x < 90 && y > 30 && y < 60) ? 255 : x * 255 / (w - 1)));
+  }
+  void TearDown() override { fs::remove_all(dir); }
+
+  std::shared_ptr<sim::gud_sim::GudUsbDevice> plug(const std::string& preset) {
+    sim::gud_sim::GudDisplayConfig c;
+    c.spec = find_display_preset(preset);
+    auto device = std::make_shared<sim::gud_sim::GudUsbDevice>(c);
+    bridge.plug(device);
+    return device;
+  }
+
+  sim::bridge::UmockdevBridge bridge;
+  fs::path dir;
+};
+
+TEST_F(PushUsb, PushedFrameReachesTheUsbDisplayBitIdenticalToTheSimulatedTarget) {
+  auto device = plug("epd4-800x480");
+  const std::string in = (dir / "in.pgm").string();
+  const CommandRun usb = phosphor("push " + in + " --to usb --display epd4-800x480 --method ordered2");
+  ASSERT_EQ(usb.code, 0) << usb.out;
+  EXPECT_NE(usb.out.find("push: usb:1d50:614d, 800x480, 4 levels"), std::string::npos) << usb.out;
+  EXPECT_NE(usb.out.find("frame 1/1  delivered 1"), std::string::npos) << usb.out;
+
+  const CommandRun sim = phosphor("push " + in + " --to sim:epd4-800x480 --method ordered2 --out " + (dir / "sim").string());
+  ASSERT_EQ(sim.code, 0) << sim.out;
+  const Frame<uint16_t> expected = read_pnm((dir / "sim" / "levels.pgm").string()).samples;
+  std::lock_guard lock(bridge.device_mutex());
+  const LevelFrame& got = device->display().levels();
+  ASSERT_EQ(got.width(), expected.width());
+  ASSERT_EQ(got.height(), expected.height());
+  size_t differing = 0, levels_seen[4] = {};
+  for (int y = 0; y < got.height(); ++y) {
+    for (int x = 0; x < got.width(); ++x) {
+      differing += got.at(x, y) != expected.at(x, y);
+      ++levels_seen[got.at(x, y) & 3];
+    }
+  }
+  EXPECT_EQ(differing, 0u);
+  for (size_t n : levels_seen) EXPECT_GT(n, 0u);
+}
+
+TEST_F(PushUsb, SequenceAtAFrameRateReportsProgress) {
+  plug("ssd1306-128x64");
+  const std::string in = (dir / "in.pgm").string();
+  const CommandRun r = phosphor("push " + in + " " + in + " --to usb:1d50:614d --fps 50 --repeat 3");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("frame 6/6"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("unchanged 5"), std::string::npos) << r.out;  // the same picture six times
+}
+
+TEST_F(PushUsb, ListDevicesShowsTheDisplayAndHowToReachIt) {
+  plug("crt256-1024x768");
+  const CommandRun r = phosphor("list devices");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("usb   001:002 1d50:614d  \"phosphor phosphor GUD crt256-1024x768\""), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("GUD display 1024x768 R8, buffer 786432 B  --to usb:1d50:614d"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--to sim:epd4-800x480"), std::string::npos) << r.out;
+}
+
+TEST_F(PushUsb, NoMatchingDeviceIsANamedErrorWithNonZeroExit) {
+  plug("ssd1306-128x64");
+  const CommandRun r = phosphor("push " + (dir / "in.pgm").string() + " --to usb:1209:0001");
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find("PHOSPHOR_ERROR_NOT_FOUND"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("phosphor list devices"), std::string::npos) << r.out;
+}
+
+TEST_F(PushUsb, DisplayOfTheWrongSizeIsRefusedWithTheFix) {
+  plug("ssd1306-128x64");
+  const CommandRun r = phosphor("push " + (dir / "in.pgm").string() + " --to usb --display epd4-800x480");
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find("the device's mode is 128x64"), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace phosphor
