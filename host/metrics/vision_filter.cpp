@@ -32,15 +32,12 @@ Psf nasanen_psf(const ViewingCondition& v) {
   psf.radius = std::clamp(static_cast<int>(std::lround(5.0 * a)), 1, 64);
   const int r = psf.radius, side = 2 * r + 1;
   psf.weights.resize(static_cast<size_t>(side) * side);
-  double sum = 0;
   for (int dy = -r; dy <= r; ++dy) {
     for (int dx = -r; dx <= r; ++dx) {
-      const double w = std::pow(a * a + dx * dx + dy * dy, -1.5);
+      const double w = a / (2.0 * kPi) * std::pow(a * a + dx * dx + dy * dy, -1.5);
       psf.weights[(dy + r) * side + dx + r] = static_cast<float>(w);
-      sum += w;
     }
   }
-  for (float& w : psf.weights) w = static_cast<float>(w / sum);
   return psf;
 }
 

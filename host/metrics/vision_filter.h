@@ -21,11 +21,20 @@ struct ViewingCondition {
 
 // The spatial PSF: the 2-D inverse Fourier transform of exp(-|f|/β) is
 // p(r) ∝ (a² + r²)^(-3/2) with a = 1/(2πβ), β = (c·ln L + d)·180/(π·S) cycles/pixel
-// (a = 1.61 px at S = 3000). Sampled at integer offsets on a (2r+1)² square, r = round(5a)
-// (8 at S = 3000, so 17×17), normalised to sum 1 so flat fields pass unchanged.
+// (a = 1.61 px at S = 3000), scaled as H(0) = 1 asks: p(r) = a/(2π)·(a² + r²)^(-3/2).
+// Sampled at integer offsets on a (2r+1)² square, r = round(5a) (8 at S = 3000, so
+// 17×17). The truncation keeps 83 % of the PSF's mass (its tails fall as 1/r³) and the
+// weights are deliberately not renormalised: this is the sampled model the reference
+// baselines and the goals were measured with, so the figures compare. A flat
+// offset d is therefore seen as 0.83·d.
 struct Psf {
   int radius = 0;
   std::vector<float> weights;  // (2r+1)², row-major, weights[(dy + r)(2r+1) + dx + r]
+  double sum() const {
+    double s = 0;
+    for (float w : weights) s += w;
+    return s;
+  }
   float at(int dx, int dy) const { return weights[(dy + radius) * (2 * radius + 1) + dx + radius]; }
 };
 Psf nasanen_psf(const ViewingCondition& viewing);

@@ -5,6 +5,7 @@ add_library(phosphor_quantize
   error_diffusion.cpp
   level_map.cpp
   ordered.cpp
+  ordered_packed.cpp
   quantizer.cpp
   random_dither.cpp
   variable_diffusion.cpp

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "host/quantize/blue_noise.h"
+#include "host/quantize/error_diffusion.h"
 #include "host/quantize/level_map.h"
 #include "host/quantize/ordered.h"
 
@@ -42,7 +43,8 @@ LevelFrame direct_binary_search(const Frame<float>& linear, const LevelTable& le
                                 DbsStats* stats) {
   const auto start = std::chrono::steady_clock::now();
   const int w = linear.width(), h = linear.height();
-  LevelFrame out = ordered_dither(linear, levels, blue_noise_64());
+  LevelFrame out = o.start == DbsStart::kBlueNoise ? ordered_dither(linear, levels, blue_noise_64())
+                                                   : error_diffusion(linear, levels, DiffusionOptions{});
   if (w == 0 || h == 0) return out;
   const LevelMap map(levels);
   const int top = levels.levels() - 1;

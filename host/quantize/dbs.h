@@ -17,7 +17,13 @@
 
 namespace phosphor::quantize {
 
+enum class DbsStart {
+  kBlueNoise,       // the 64×64 void-and-cluster screen: isotropic, no inherited structure
+  kFloydSteinberg,  // FS raster: a lower starting error, but FS's own textures
+};
+
 struct DbsOptions {
+  DbsStart start = DbsStart::kBlueNoise;
   metrics::ViewingCondition viewing;  // the eye model DBS optimises for (S = 3000)
   int max_passes = 8;
   double budget_ms = 0.0;            // stop after the pass that crosses it (0: none)

@@ -10,27 +10,27 @@
 namespace phosphor::metrics {
 namespace {
 
-TEST(VisionFilter, NasanenPsfAtS3000IsSeventeenSquareAndSumsToOne) {
+TEST(VisionFilter, NasanenPsfAtS3000IsTheSampledModelOnSeventeenSquare) {
   const Psf psf = nasanen_psf({});
   EXPECT_EQ(psf.radius, 8);
-  double sum = 0;
-  for (float w : psf.weights) sum += w;
-  EXPECT_NEAR(sum, 1.0, 1e-5);
+  // H(0) = 1 scaling, truncated: 83 % of the mass lies within 8 px.
+  EXPECT_NEAR(psf.sum(), 0.8321, 1e-3);
   // p(r) ∝ (a² + r²)^(-3/2) with a = 1/(2πβ), β = (0.525 ln 11 + 3.91)·180/(π·3000).
   const double beta = (0.525 * std::log(11.0) + 3.91) * 180.0 / (M_PI * 3000.0);
   const double a = 1.0 / (2 * M_PI * beta);
   EXPECT_NEAR(a, 1.61, 0.01);
   EXPECT_NEAR(psf.at(0, 0) / psf.at(1, 0), std::pow((a * a + 1) / (a * a), 1.5), 1e-4);
+  EXPECT_NEAR(psf.at(0, 0), a / (2 * M_PI) * std::pow(a * a, -1.5), 1e-6);
   EXPECT_FLOAT_EQ(psf.at(3, -2), psf.at(-2, 3));
   // A closer viewer (smaller S) sees a narrower blur.
   EXPECT_LT(nasanen_psf({1000.0}).radius, psf.radius);
   EXPECT_THROW(nasanen_psf({-5.0}), Error);
 }
 
-TEST(VisionFilter, FlatFieldsPassUnchangedAndTheFilterWraps) {
+TEST(VisionFilter, FlatFieldsAreScaledByTheKernelSumAndTheFilterWraps) {
   const Frame<float> flat(20, 12, 1, 0.3f);
   const Frame<float> seen_flat = filter(flat, nasanen_psf({}));
-  for (float v : seen_flat.samples()) EXPECT_NEAR(v, 0.3f, 1e-5);
+  for (float v : seen_flat.samples()) EXPECT_NEAR(v, 0.3 * nasanen_psf({}).sum(), 1e-5);
   Frame<float> dot(20, 12, 1, 0.0f);
   dot.at(0, 0) = 1.0f;
   const Frame<float> seen = filter(dot, nasanen_psf({}));
@@ -41,7 +41,8 @@ TEST(VisionFilter, FlatFieldsPassUnchangedAndTheFilterWraps) {
 TEST(ErrorFigures, HvsPsnrOfAUniformOffsetIsExact) {
   const LevelTable t = LevelTable::linear(2);
   const Frame<float> a(32, 32, 1, 0.5f), b(32, 32, 1, 0.4f);
-  EXPECT_NEAR(hvs_psnr(a, b, t).value, 10 * std::log10(1 / 0.01), 1e-3);
+  const double seen = 0.1 * nasanen_psf({}).sum();
+  EXPECT_NEAR(hvs_psnr(a, b, t).value, 10 * std::log10(1 / (seen * seen)), 1e-3);
   EXPECT_TRUE(std::isinf(hvs_psnr(a, a, t).value));
   EXPECT_NE(hvs_psnr(a, b, t).viewing_condition.find("S = 3000"), std::string::npos);
 }

@@ -1,0 +1,82 @@
+// The quality table: mean error figures of quantizer methods over a set of images, in
+// linear light, on a bilevel display and on four levels spaced evenly in sRGB codes.
+//   quality_table DIR [--levels 2|4] [--methods a,b,c] [--passes N]
+// DIR holds the reference's eight test images (Debian's python3-skimage ships them in
+// .../skimage/data): camera, astronaut, moon, coins, brick, grass, coffee, chelsea.
+// Colour images become luminance in linear light (Rec. 709 weights).
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "driver/error.h"
+#include "host/metrics/error_metrics.h"
+#include "host/quantize/quantizer.h"
+#include "io/image_io.h"
+#include "io/srgb.h"
+
+using namespace phosphor;
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: quality_table IMAGE_DIR [--levels 2|4] [--methods a,b,c] [--passes N]\n");
+    return 2;
+  }
+  const std::string dir = argv[1];
+  int levels = 2, passes = 8;
+  std::string list =
+      "threshold,random,ordered2,bayer8,bluenoise,clustered8,cell2,cell4,cell4-random,fs,fs-serpentine,jjn,stucki,"
+      "burkes,sierra3,sierra2,sierra-lite,atkinson,ostromoukhov,zhoufang,dbs";
+  for (int i = 2; i + 1 < argc; i += 2) {
+    const std::string flag = argv[i];
+    if (flag == "--levels") levels = std::atoi(argv[i + 1]);
+    else if (flag == "--methods") list = argv[i + 1];
+    else if (flag == "--passes") passes = std::atoi(argv[i + 1]);
+    else {
+      std::fprintf(stderr, "unknown flag %s\n", flag.c_str());
+      return 2;
+    }
+  }
+  const LevelTable table = levels == 2 ? LevelTable::linear(2)
+                                       : LevelTable::from_table({0.0, srgb_to_linear(85 / 255.0),
+                                                                 srgb_to_linear(170 / 255.0), 1.0});
+  try {
+    std::vector<Frame<float>> images;
+    for (const char* name : {"camera", "astronaut", "moon", "coins", "brick", "grass", "coffee", "chelsea"}) {
+      images.push_back(load_linear_image(dir + "/" + name + ".png", false, true));
+    }
+    std::printf("levels %d (intensities", levels);
+    for (double v : table.intensities()) std::printf(" %.4f", v);
+    std::printf("), %zu images, %s\n\n", images.size(), metrics::ViewingCondition{}.describe().c_str());
+    std::printf("| method | HVS-PSNR dB | G-PSNR dB | tone bias | SSIM(HVS) | ms/image |\n|---|---|---|---|---|---|\n");
+    std::stringstream names(list);
+    std::string name;
+    while (std::getline(names, name, ',')) {
+      const quantize::Method& m = quantize::find_method(name);
+      quantize::Options o;
+      o.dbs_passes = passes;
+      double hvs = 0, g = 0, bias = 0, ssim = 0, ms = 0;
+      for (const Frame<float>& image : images) {
+        const auto start = std::chrono::steady_clock::now();
+        const LevelFrame out = m.run(image, table, o);
+        ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        const Frame<float> shown = metrics::displayed_intensity(out, table);
+        const auto figures = metrics::all_figures(image, shown, table);
+        hvs += figures[0].value;
+        g += figures[1].value;
+        bias += figures[2].value;
+        ssim += figures[3].value;
+      }
+      const double n = static_cast<double>(images.size());
+      std::printf("| %s | %.2f | %.2f | %+.5f | %.4f | %.1f |\n", name.c_str(), hvs / n, g / n, bias / n, ssim / n,
+                  ms / n);
+      std::fflush(stdout);
+    }
+  } catch (const Error& e) {
+    std::fprintf(stderr, "quality_table: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
