@@ -13,6 +13,7 @@
 
 #include "driver/error.h"
 #include "host/metrics/error_metrics.h"
+#include "host/quantize/dbs.h"
 #include "host/quantize/quantizer.h"
 #include "io/image_io.h"
 #include "io/srgb.h"
@@ -54,7 +55,15 @@ int main(int argc, char** argv) {
     std::stringstream names(list);
     std::string name;
     while (std::getline(names, name, ',')) {
-      const quantize::Method& m = quantize::find_method(name);
+      // "dbs-fs": DBS started from Floyd-Steinberg instead of blue noise (not a registry
+      // method: it inherits FS's fixed-point behaviour on levels closer than 2^-16).
+      quantize::Method fs_start{"dbs-fs", "", [passes](const Frame<float>& f, const LevelTable& l, const quantize::Options&) {
+                                  quantize::DbsOptions d;
+                                  d.start = quantize::DbsStart::kFloydSteinberg;
+                                  d.max_passes = passes;
+                                  return quantize::direct_binary_search(f, l, d);
+                                }};
+      const quantize::Method& m = name == "dbs-fs" ? fs_start : quantize::find_method(name);
       quantize::Options o;
       o.dbs_passes = passes;
       double hvs = 0, g = 0, bias = 0, ssim = 0, ms = 0;

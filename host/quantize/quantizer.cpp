@@ -158,17 +158,6 @@ std::vector<Method> make_methods() {
              "dbs"};
   dbs.knob = "dbs_passes";
   all.push_back(std::move(dbs));
-  Method dbs_fs{"dbs-fs", "direct binary search as dbs, started from Floyd-Steinberg instead of blue noise",
-                [](const Frame<float>& f, const LevelTable& l, const Options& o) {
-                  DbsOptions d;
-                  d.start = DbsStart::kFloydSteinberg;
-                  d.max_passes = o.dbs_passes;
-                  d.budget_ms = o.dbs_budget_ms;
-                  return direct_binary_search(f, l, d);
-                },
-                "dbs"};
-  dbs_fs.knob = "dbs_passes";
-  all.push_back(std::move(dbs_fs));
   return all;
 }
 
