@@ -152,11 +152,14 @@ struct Kernel {
         }
       }
       if constexpr ((F & kShadows) != 0) {
-        double vis = 1.0;
-        if (light.map) vis = light.map->visibility(p, face);
-        else if (light.pattern && light.pattern->covers(object)) vis = light.pattern->visibility(object, p);
-        ld = ld * vis;
-        ls = ls * vis;
+        // Visibility only where this light adds something (0·V = 0 either way).
+        if (ld != C{0.0} || ls != C{0.0}) {
+          double vis = 1.0;
+          if (light.map) vis = light.map->visibility(p, face);
+          else if (light.pattern && light.pattern->covers(object)) vis = light.pattern->visibility(object, p);
+          ld = ld * vis;
+          ls = ls * vis;
+        }
       }
       diffuse += ld;
       specular += ls;
