@@ -32,7 +32,7 @@ ScreenWindow::ScreenWindow(const std::string& title, int width, int height) : im
   impl_->height = height;
   impl_->window = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_UNDEFINED, SDL_WINDOWPOS_UNDEFINED, width, height, 0);
   if (!impl_->window) {
-    SDL_QuitSubSystem(SDL_INIT_VIDEO);
+    SDL_Quit();  // not only the video subsystem: SDL_Quit also closes its D-Bus connection
     sdl_failed("SDL_CreateWindow");
   }
   // The software renderer reads back exactly what it drew, with no GPU needed.
@@ -44,7 +44,7 @@ ScreenWindow::ScreenWindow(const std::string& title, int width, int height) : im
     const std::string err = SDL_GetError();
     if (impl_->renderer) SDL_DestroyRenderer(impl_->renderer);
     SDL_DestroyWindow(impl_->window);
-    SDL_QuitSubSystem(SDL_INIT_VIDEO);
+    SDL_Quit();  // not only the video subsystem: SDL_Quit also closes its D-Bus connection
     throw Error(ErrorCode::kUnsupported, "SDL renderer: " + err);
   }
 }
@@ -53,7 +53,7 @@ ScreenWindow::~ScreenWindow() {
   SDL_DestroyTexture(impl_->texture);
   SDL_DestroyRenderer(impl_->renderer);
   SDL_DestroyWindow(impl_->window);
-  SDL_QuitSubSystem(SDL_INIT_VIDEO);
+  SDL_Quit();  // not only the video subsystem: SDL_Quit also closes its D-Bus connection
 }
 
 void ScreenWindow::present(const Frame<uint8_t>& rgb) {

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <sys/wait.h>
 
@@ -24,6 +25,14 @@ int run(const std::string& cmd, std::string* output) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+// SDL keeps a D-Bus connection and the X11 libraries it dlopen()s hold small allocations
+// that are never freed (libdbus-1 and unloaded modules, not phosphor's memory), so the
+// sanitizer build checks the view process for memory errors but not for leaks.
+std::string sdl_child_env() {
+  const char* asan = std::getenv("ASAN_OPTIONS");
+  return "ASAN_OPTIONS=" + std::string(asan && *asan ? std::string(asan) + ":" : "") + "detect_leaks=0 ";
+}
+
 TEST(View, TheWindowShowsWhatPlayWrites) {
   const fs::path dir = fs::temp_directory_path() / ("phosphor_view_" + std::to_string(::getpid()));
   fs::remove_all(dir);
@@ -42,7 +51,7 @@ TEST(View, TheWindowShowsWhatPlayWrites) {
   ASSERT_EQ(run(std::string(PHOSPHOR_BIN) + " play" + images + display + " --physics --scale 3 --out " +
                     (dir / "play").string(), &out), 0) << out;
   out.clear();
-  ASSERT_EQ(run(std::string(XVFB_RUN) + " -a " + PHOSPHOR_BIN + " view" + images + display +
+  ASSERT_EQ(run("env " + sdl_child_env() + XVFB_RUN + " -a " + PHOSPHOR_BIN + " view" + images + display +
                     " --physics --scale 3 --frames 3 --fps 100 --screenshot " + (dir / "shot.png").string(), &out), 0)
       << out;
   EXPECT_NE(out.find("press Esc or q"), std::string::npos) << out;
@@ -56,7 +65,7 @@ TEST(View, TheWindowShowsWhatPlayWrites) {
 
 TEST(View, WithoutAnXServerItFailsClearly) {
   std::string out;
-  const int rc = run("env -u DISPLAY -u WAYLAND_DISPLAY SDL_VIDEODRIVER=x11 " + std::string(PHOSPHOR_BIN) +
+  const int rc = run("env -u DISPLAY -u WAYLAND_DISPLAY " + sdl_child_env() + "SDL_VIDEODRIVER=x11 " + std::string(PHOSPHOR_BIN) +
                          " view --display ssd1306-128x64 --frames 1", &out);
   EXPECT_NE(rc, 0);
   EXPECT_NE(out.find("graphical session"), std::string::npos) << out;
