@@ -9,6 +9,7 @@ add_library(phosphor_sim
   usb/fault_injector.cpp
   gud/gud_display.cpp
   bridge/in_process_link.cpp
+  bridge/usbip_server.cpp
 )
 add_library(phosphor::sim ALIAS phosphor_sim)
 target_link_libraries(phosphor_sim PUBLIC phosphor::driver phosphor::io PRIVATE PkgConfig::LZ4)

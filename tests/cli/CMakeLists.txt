@@ -6,6 +6,10 @@ add_dependencies(cli_test phosphor)
 phosphor_umockdev_test(cli_push_usb_test SOURCES push_usb_test.cpp LIBS phosphor::io phosphor::sim)
 target_compile_definitions(cli_push_usb_test PRIVATE PHOSPHOR_BIN="$<TARGET_FILE:phosphor>")
 add_dependencies(cli_push_usb_test phosphor)
+phosphor_test(cli_serve_usbip_test SOURCES serve_usbip_test.cpp ../testing/usbip_client.cpp
+  LIBS phosphor::io phosphor::sim)
+target_compile_definitions(cli_serve_usbip_test PRIVATE PHOSPHOR_BIN="$<TARGET_FILE:phosphor>")
+add_dependencies(cli_serve_usbip_test phosphor)
 phosphor_test(report_runner_test SOURCES report_runner_test.cpp
   LIBS phosphor::cli nlohmann_json::nlohmann_json)
 phosphor_test(report_cli_test SOURCES report_test.cpp
