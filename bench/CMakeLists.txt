@@ -2,3 +2,4 @@
 find_package(benchmark REQUIRED)
 add_subdirectory(shade)
 add_subdirectory(quantize)
+add_subdirectory(usb)
