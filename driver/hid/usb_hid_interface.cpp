@@ -9,6 +9,7 @@
 #include "driver/error.h"
 #include "driver/hid/report_descriptor.h"
 #include "driver/protocol/hid_auxdisplay.h"
+#include "driver/usb/libusb_error.h"
 
 namespace phosphor::hid {
 
@@ -19,10 +20,9 @@ std::string usb_error(int code) { return std::string(libusb_error_name(code)) + 
 
 [[noreturn]] void throw_usb(const std::string& path, const std::string& what, int code) {
   if (code == LIBUSB_ERROR_ACCESS) {
-    throw Error(ErrorCode::kAccess,
-                "HID device " + path + ": " + what + " failed: permission denied; install the udev rule "
-                "(sudo cp scripts/udev/70-phosphor.rules /etc/udev/rules.d/ && sudo udevadm trigger) and replug the "
-                "device, or run as a user with access to /dev/bus/usb");
+    throw Error(ErrorCode::kAccess, "HID device " + path + ": " + what +
+                                        " failed: permission denied (LIBUSB_ERROR_ACCESS); " + usb::permission_fix() +
+                                        "; a HID display needs a line with its own VID:PID");
   }
   if (code == LIBUSB_ERROR_NO_DEVICE) {
     throw Error(ErrorCode::kNoDevice, "HID device " + path + ": disconnected during " + what);
