@@ -78,7 +78,7 @@ TEST(HidUsbDisplay, FaultsFireOnceOnTheNamedTransfer) {
 TEST(HidUsbDisplay, TheShippedUdevRuleCoversTheDefaultId) {
   const char* root = std::getenv("PHOSPHOR_SOURCE_DIR");
   ASSERT_NE(root, nullptr);
-  std::ifstream in(std::string(root) + "/" + usb::kUdevRulePath);
+  std::ifstream in(std::string(root) + "/" + phosphor::usb::kUdevRulePath);
   ASSERT_TRUE(in);
   std::stringstream text;
   text << in.rdbuf();
