@@ -180,9 +180,11 @@ Mesh load_obj_mesh(const MeshObject& object, const std::string& base_dir) {
       for (int k = 0; k < 3; ++k) {
         const tinyobj::index_t idx = s.mesh.indices[f + k];
         glm::dvec3 n{0.0};
-        if (idx.normal_index >= 0 && static_cast<size_t>(3 * idx.normal_index + 2) < attrib.normals.size()) {
-          n = sign * glm::dvec3{attrib.normals[3 * idx.normal_index], attrib.normals[3 * idx.normal_index + 1],
-                                attrib.normals[3 * idx.normal_index + 2]};
+        // In size_t: an OBJ may name normal 1333333333, and 3·that overflows int
+        // (found by fuzz/obj_fuzzer, regression input fuzz/regressions/obj/).
+        const size_t ni = idx.normal_index >= 0 ? 3 * static_cast<size_t>(idx.normal_index) : 0;
+        if (idx.normal_index >= 0 && ni + 2 < attrib.normals.size()) {
+          n = sign * glm::dvec3{attrib.normals[ni], attrib.normals[ni + 1], attrib.normals[ni + 2]};
         } else {
           n = smooth[idx.vertex_index];
         }

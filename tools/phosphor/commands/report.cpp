@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "driver/presets.h"
+#include "io/display_spec_json.h"
 #include "host/shade/scene.h"
 #include "host/shade/scene_json.h"
 #include "tools/phosphor/command.h"
@@ -36,7 +37,7 @@ PHOSPHOR_COMMAND(40, [](CLI::App& app, int& exit_code) {
       "report", "error against run time: every applicable method, each run several times");
   cmd->add_option("input", f->input,
                   "scene JSON (.json) or image (PNG, PGM/PPM, PFM); default: the built-in demo scene");
-  cmd->add_option("--display,-d", f->display, "display preset (see 'phosphor list displays')")
+  cmd->add_option("--display,-d", f->display, "display preset (see 'phosphor list displays') or a display spec .json file")
       ->capture_default_str();
   cmd->add_option("--out,-o", f->out, "output folder for report.csv, report.json, report.svg")
       ->capture_default_str();
@@ -53,7 +54,7 @@ PHOSPHOR_COMMAND(40, [](CLI::App& app, int& exit_code) {
   cmd->add_flag("--quiet,-q", f->quiet, "no progress bar on stderr");
   cmd->callback([f, &exit_code] {
     report::ReportOptions o;
-    o.display = find_display_preset(f->display);
+    o.display = resolve_display(f->display);
     o.repeats = f->repeats;
     o.threads = f->threads;
     o.seed = f->seed;
