@@ -112,7 +112,13 @@ DisplaySpec parse_display_spec(const std::string& text, const std::string& sourc
     j = json::parse(text);
   } catch (const json::parse_error& e) {
     throw Error(ErrorCode::kInvalidInput, source + ": not valid JSON (" + std::string(e.what()) + ")");
+  } catch (const json::exception& e) {
+    // Not a syntax error but still unusable: a number past the double range (1e999) is
+    // out_of_range.406 (found by fuzz/display_spec_fuzzer).
+    throw Error(ErrorCode::kInvalidInput, source + ": cannot read the JSON: " + e.what() +
+                                              "; numbers must fit a double (|x| < 1.8e308)");
   }
+
   r.check_keys(j, "$", {"name", "description", "base", "width", "height", "levels", "storage",
                         "intensity", "grid", "layout", "peak_luminance", "theme", "physics"});
   DisplaySpec d;

@@ -356,6 +356,19 @@ RawImage read_png(const std::string& path) {
     png_destroy_read_struct(&png, &info, nullptr);
     throw;
   }
+  // Deflate expands at most 1032:1, so a file this short cannot hold the rows its header
+  // claims: refuse before allocating them (a few hundred bytes claiming 16384 rows of
+  // 16-bit RGBA would otherwise ask for 2 GiB).
+  std::fseek(f.get(), 0, SEEK_END);
+  const long file_bytes = std::ftell(f.get());
+  const uint64_t raw_bytes = static_cast<uint64_t>(h.rowbytes + 1) * h.height;
+  if (file_bytes >= 0 && raw_bytes > static_cast<uint64_t>(file_bytes) * 1032 + 4096) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    fail(ErrorCode::kInvalidInput, path,
+         "truncated PNG: " + std::to_string(h.width) + "x" + std::to_string(h.height) + " needs " +
+             std::to_string(raw_bytes) + " bytes of rows, more than a " + std::to_string(file_bytes) +
+             "-byte file can hold");
+  }
   std::vector<unsigned char> pixels(h.rowbytes * h.height);
   std::vector<png_bytep> rows(h.height);
   for (png_uint_32 y = 0; y < h.height; ++y) rows[y] = pixels.data() + y * h.rowbytes;
