@@ -359,8 +359,10 @@ RawImage read_png(const std::string& path) {
   // Deflate expands at most 1032:1, so a file this short cannot hold the rows its header
   // claims: refuse before allocating them (a few hundred bytes claiming 16384 rows of
   // 16-bit RGBA would otherwise ask for 2 GiB).
+  const long here = std::ftell(f.get());
   std::fseek(f.get(), 0, SEEK_END);
   const long file_bytes = std::ftell(f.get());
+  std::fseek(f.get(), here, SEEK_SET);  // libpng reads on from where the header ended
   const uint64_t raw_bytes = static_cast<uint64_t>(h.rowbytes + 1) * h.height;
   if (file_bytes >= 0 && raw_bytes > static_cast<uint64_t>(file_bytes) * 1032 + 4096) {
     png_destroy_read_struct(&png, &info, nullptr);
