@@ -278,6 +278,10 @@ bool png_read_header_safe(png_structp png, png_infop info, FILE* f, PngHeader* h
   if (setjmp(png_jmpbuf(png))) return false;
   png_set_user_limits(png, kMaxFrameWidth, kMaxFrameHeight);
   png_set_chunk_malloc_max(png, 64u << 20);
+  // Ancillary chunks phosphor never reads (ICC profiles, text, palettes, Exif) are skipped
+  // unparsed: their decompression is libpng's largest attack surface on hostile files.
+  static const png_byte kIgnoredChunks[] = "iCCP\0tEXt\0zTXt\0iTXt\0sPLT\0eXIf\0";
+  png_set_keep_unknown_chunks(png, PNG_HANDLE_CHUNK_NEVER, kIgnoredChunks, 6);
   png_init_io(png, f);
   png_set_sig_bytes(png, 8);
   png_read_info(png, info);
