@@ -82,17 +82,17 @@ void apply_size_flag(const std::string& size, DisplaySpec& display) {
 }
 
 void print_stages(const PipelineResult& r) {
-  std::printf("%-10s %10s  %s\n", "stage", "ms", "note");
+  std::printf("%-22s %10s  %s\n", "stage", "ms", "note");
   double total = 0;
   for (const auto& s : r.stages) {
     if (s.ran) {
-      std::printf("%-10s %10.2f  %s\n", s.name.c_str(), s.milliseconds, s.note.c_str());
+      std::printf("%-22s %10.2f  %s\n", s.name.c_str(), s.milliseconds, s.note.c_str());
       if (s.name.find('.') == std::string::npos) total += s.milliseconds;  // "shade.raster" is inside "shade"
     } else {
-      std::printf("%-10s %10s  %s\n", s.name.c_str(), "skipped", s.note.c_str());
+      std::printf("%-22s %10s  %s\n", s.name.c_str(), "skipped", s.note.c_str());
     }
   }
-  std::printf("%-10s %10.2f\n", "total", total);
+  std::printf("%-22s %10.2f\n", "total", total);
   for (const auto& f : r.figures) {
     std::printf("%s = %.6g  [%s]\n", f.name.c_str(), f.value, f.viewing_condition.c_str());
   }
