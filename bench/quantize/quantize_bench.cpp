@@ -3,8 +3,7 @@
 // level numbers. Items/s = pixels/s. Run: build-bench/bench/quantize/quantize_bench
 #include <benchmark/benchmark.h>
 
-#include <cmath>
-
+#include "bench/quantize/bench_frame.h"
 #include "host/quantize/blue_noise.h"
 #include "host/quantize/error_diffusion.h"
 #include "host/quantize/ordered_packed.h"
@@ -14,29 +13,9 @@
 namespace phosphor::quantize {
 namespace {
 
-Frame<float> test_frame(int size) {
-  Frame<float> f(size, size, 1);
-  for (int y = 0; y < size; ++y) {
-    for (int x = 0; x < size; ++x) {
-      const double u = static_cast<double>(x) / size, v = static_cast<double>(y) / size;
-      const double smooth = 0.5 + 0.4 * std::sin(6.0 * u + 2.0 * v) * std::cos(5.0 * v);
-      const double detail = 0.08 * std::sin(x * 0.9) * std::sin(y * 1.3);
-      f.at(x, y) = static_cast<float>(std::clamp(smooth + detail, 0.0, 1.0));
-    }
-  }
-  return f;
-}
-
 const Frame<float>& frame_of(int size) {
-  static const Frame<float> small = test_frame(512), large = test_frame(4096);
+  static const Frame<float> small = bench_frame(512), large = bench_frame(4096);
   return size == 512 ? small : large;
-}
-
-// What the devices have: bilevel, and four levels spaced evenly in sRGB codes
-// (linear 0, 0.091, 0.402, 1), the reference's level sets.
-LevelTable table_of(int levels) {
-  if (levels == 2) return LevelTable::linear(2);
-  return LevelTable::from_table({0.0, srgb_to_linear(85 / 255.0), srgb_to_linear(170 / 255.0), 1.0});
 }
 
 void run_method(benchmark::State& state, const Method* m, int size, int levels, int threads) {
@@ -44,7 +23,7 @@ void run_method(benchmark::State& state, const Method* m, int size, int levels, 
   // Expanding cells read one scene pixel per n×n device pixels: give them the scene
   // that fills the same device area.
   const Frame<float> input = m->expand > 1 ? crop(full, size / m->expand, size / m->expand) : full;
-  const LevelTable table = table_of(levels);
+  const LevelTable table = bench_levels(levels);
   Options o;
   o.threads = threads;
   for (auto _ : state) {
@@ -83,12 +62,19 @@ int register_all() {
       }
     }
   }
-  for (const char* name : {"fs", "jjn"}) {
-    for (int threads : {2}) {
-      const std::string n = std::string("quantize/") + name + "/4096/L2/threads:" + std::to_string(threads);
-      benchmark::RegisterBenchmark(n.c_str(), run_method, &find_method(name), 4096, 2, threads)
-          ->Unit(benchmark::kMillisecond)
-          ->UseRealTime();
+  // Two threads for every method that threads (wavefront error diffusion, the per-pixel
+  // methods): wall time, since both threads work, with the CPU time of the whole process.
+  for (const Method& m : methods()) {
+    if (!m.threaded || m.family == "dbs") continue;
+    for (int size : {512, 4096}) {
+      for (int levels : {2, 4}) {
+        const std::string name =
+            "quantize/" + m.name + "/" + std::to_string(size) + "/L" + std::to_string(levels) + "/threads:2";
+        benchmark::RegisterBenchmark(name.c_str(), run_method, &m, size, levels, 2)
+            ->Unit(benchmark::kMillisecond)
+            ->MeasureProcessCPUTime()
+            ->UseRealTime();
+      }
     }
   }
   for (int size : {512, 4096}) {

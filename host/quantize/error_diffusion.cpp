@@ -120,143 +120,302 @@ struct FixedLevels {
   std::vector<uint8_t> nearest;  // index: u clamped to [0, kOne]
 };
 
-struct RowBuffers {
-  const int32_t* in1;  // errors passed down to this row from the row above
-  const int32_t* in2;  // … and from two rows above
-  int32_t* out1;       // this row's errors for the row below
-  int32_t* out2;       // … and for two rows below
+// Nearest-level decisions. Each returns the level of u and sets e = u - I_level; all three
+// give exactly FixedLevels::nearest's answer. The decision sits on the pixel-to-pixel
+// dependency chain of error diffusion, so the small cases avoid the 64 KiB table.
+//
+// Two levels: one compare against the midpoint and a mask, no branch (a dither's
+// decisions are as unpredictable as a branch can get).
+struct TwoLevels {
+  explicit TwoLevels(const FixedLevels& L)
+      : mid(L.mid), lo(L.intensity[0]), step(L.intensity[1] - L.intensity[0]) {}
+  int decide(int32_t u, int32_t& e) const {
+    const int32_t up = u >= mid;
+    e = u - lo - (-up & step);
+    return up;
+  }
+  int32_t mid, lo, step;
 };
 
-// Progress of every row, for the wavefront: progress[y] = pixels of row y finished.
+// Up to kN levels (four: beyond, the compares cost more than the table's load): the level is the number of level thresholds at or below u, compared
+// all at once (independent compares, no load before the intensity lookup). threshold[k-1]
+// is the smallest u in [0, 1] that the table sends to level k or above; because the table
+// saturates u to [0, 1], a threshold of 0 becomes INT32_MIN and an unreachable one INT32_MAX.
+template <int kN>
+struct FewLevels {
+  explicit FewLevels(const FixedLevels& L) {
+    threshold.fill(INT32_MAX);
+    intensity.fill(0);
+    const int count = static_cast<int>(L.intensity.size());
+    std::copy(L.intensity.begin(), L.intensity.end(), intensity.begin());
+    int k = 1;
+    for (int32_t u = 0; u <= kOne && k < count; ++u) {
+      for (; k < count && L.nearest[u] >= k; ++k) threshold[k - 1] = u == 0 ? INT32_MIN : u;
+    }
+  }
+  int decide(int32_t u, int32_t& e) const {
+    int k = 0;
+#pragma GCC unroll 16
+    for (int i = 0; i < kN - 1; ++i) k += u >= threshold[i];
+    e = u - intensity[k];
+    return k;
+  }
+  std::array<int32_t, kN - 1> threshold;
+  std::array<int32_t, kN> intensity;
+};
+
+// Any number of levels: the full table.
+struct ManyLevels {
+  explicit ManyLevels(const FixedLevels& L) : nearest(L.nearest.data()), intensity(L.intensity.data()) {}
+  int decide(int32_t u, int32_t& e) const {
+    const int k = nearest[std::clamp(u, 0, kOne)];
+    e = u - intensity[k];
+    return k;
+  }
+  const uint8_t* nearest;
+  const int32_t* intensity;
+};
+
+// Progress of every row, for the wavefront: progress[y] = pixels of row y finished. One
+// cache line per row, so that a row publishing does not evict the line its neighbour polls.
 class Wavefront {
  public:
   explicit Wavefront(int rows) : progress_(rows) {}
-  void publish(int y, int done) { progress_[y].store(done, std::memory_order_release); }
+  void publish(int y, int done) { progress_[y].value.store(done, std::memory_order_release); }
   void wait(int y, int needed) {
     int spins = 0;
-    while (progress_[y].load(std::memory_order_acquire) < needed) {
+    while (progress_[y].value.load(std::memory_order_acquire) < needed) {
       if (++spins > 64) std::this_thread::yield();
     }
   }
 
  private:
-  std::vector<std::atomic<int>> progress_;
+  struct alignas(64) Counter {
+    std::atomic<int> value{0};
+  };
+  std::vector<Counter> progress_;
 };
 
 // Error headed past the left or right edge goes to the nearest pixel of the row it was
 // headed for, so no error is lost sideways and a narrow image keeps its mean too.
+// `row` points at pixel 0; the buffers reach kPad pixels past either edge.
 void fold_left(int32_t* row) {
-  row[kPad] += row[kPad - 1] + row[kPad - 2];
-  row[kPad - 1] = row[kPad - 2] = 0;
+  row[0] += row[-1] + row[-2];
+  row[-1] = row[-2] = 0;
 }
 void fold_right(int32_t* row, int w) {
-  row[w + kPad - 1] += row[w + kPad] + row[w + kPad + 1];
-  row[w + kPad] = row[w + kPad + 1] = 0;
+  row[w - 1] += row[w] + row[w + 1];
+  row[w] = row[w + 1] = 0;
 }
 
-template <const Kernel& K, bool kBilevel, bool kWave>
-void diffuse_row(const float* src, uint8_t* dst, int32_t* value, int w, int y, int dir,
-                 const RowBuffers& b, const FixedLevels& L, Wavefront* wave) {
-  const float lo = static_cast<float>(L.lo) / kOne, hi = static_cast<float>(L.hi) / kOne;
-  for (int x = 0; x < w; ++x) {
-    const float v = std::clamp(src[x], lo, hi);
-    value[x] = static_cast<int32_t>(v * kOne + 0.5f);
+// One row being diffused. Buffer pointers point at pixel 0 of padded error rows.
+struct Lane {
+  const int32_t* pre;  // fixed-point input plus the errors that were final before the row began
+  const int32_t* in1;  // errors from the row above, read as they become final
+  const int32_t* in2;  // … and from two rows above
+  int32_t* out1;       // this row's errors for the row below
+  int32_t* out2;       // … and for two rows below
+  uint8_t* dst;
+  int32_t carry1 = 0, carry2 = 0;  // errors for the next two pixels of this row
+};
+
+// Everything the rows of one image share.
+struct Image {
+  const Frame<float>& src;
+  LevelFrame& dst;
+  int w, h;
+  float lo, hi;  // I_0 and I_{L-1} as floats, to saturate the input
+  int32_t* buffers;
+  size_t stride;  // of one padded error row
+  int ring;       // rows of buffers in the ring
+  const int32_t* zeros;
+  Wavefront* wave;
+
+  // Row y's outgoing errors: d = 0 for the row below, 1 for two rows below.
+  int32_t* slot(int y, int d) const {
+    return buffers + (static_cast<size_t>(y % ring) * 2 + d) * stride + kPad;
   }
-  std::fill(b.out1, b.out1 + w + 2 * kPad, 0);
-  if constexpr (K.rows == 3) std::fill(b.out2, b.out2 + w + 2 * kPad, 0);
-  int32_t carry1 = 0, carry2 = 0;
-  for (int p = 0; p < w; ++p) {
-    if constexpr (kWave) {
-      if (p % kChunk == 0) {
-        if (p > 0 && p == kChunk) {
-          fold_left(b.out1);
-          if constexpr (K.rows == 3) fold_left(b.out2);
-        }
-        wave->publish(y, p);
-        if (y > 0) wave->wait(y - 1, std::min(w, p + kChunk + K.reach()));
-      }
-    }
-    const int x = dir > 0 ? p : w - 1 - p;
-    int32_t u = value[x] + carry1 + b.in1[x + kPad];
-    if constexpr (K.rows == 3) u += b.in2[x + kPad];
-    int level;
-    if constexpr (kBilevel) {
-      level = u >= L.mid ? 1 : 0;
+};
+
+// Pixel x of a row: the nearest level of its value plus the errors owed to it, and the
+// new error split among the kernel's taps. dx of a tap is in scan direction kDir.
+template <const Kernel& K, int kDir, class Decide>
+inline __attribute__((always_inline)) void diffuse_pixel(int32_t u, int x, const Decide& d, Lane& lane) {
+  int32_t e;
+  lane.dst[x] = static_cast<uint8_t>(d.decide(u, e));
+  std::array<int32_t, kMaxTaps> share{};
+  int32_t given = 0;
+#pragma GCC unroll 12
+  for (int t = 1; t < K.count; ++t) {
+    share[t] = (e * K.weight(t)) >> kWeightShift;
+    given += share[t];
+  }
+  // The remainder goes to the right neighbour, so fixed-point rounding loses nothing.
+  share[0] = (K.sum == K.divisor ? e : (e * K.total()) >> kWeightShift) - given;
+  lane.carry1 = lane.carry2;
+  lane.carry2 = 0;
+#pragma GCC unroll 12
+  for (int t = 0; t < K.count; ++t) {
+    const DiffusionTap& tap = K.taps[t];
+    if (tap.dy == 0) {
+      if (tap.dx == 1) lane.carry1 += share[t];
+      else lane.carry2 += share[t];
+    } else if (tap.dy == 1) {
+      lane.out1[x + tap.dx * kDir] += share[t];
     } else {
-      level = L.nearest[std::clamp(u, 0, kOne)];
-    }
-    dst[x] = static_cast<uint8_t>(level);
-    const int32_t e = u - L.intensity[level];
-    std::array<int32_t, kMaxTaps> share{};
-    int32_t given = 0;
-#pragma GCC unroll 12
-    for (int t = 1; t < K.count; ++t) {
-      share[t] = (e * K.weight(t)) >> kWeightShift;
-      given += share[t];
-    }
-    // The remainder goes to the right neighbour, so fixed-point rounding loses nothing.
-    share[0] = (K.sum == K.divisor ? e : (e * K.total()) >> kWeightShift) - given;
-    carry1 = carry2;
-    carry2 = 0;
-#pragma GCC unroll 12
-    for (int t = 0; t < K.count; ++t) {
-      const DiffusionTap& tap = K.taps[t];
-      if (tap.dy == 0) {
-        if (tap.dx == 1) carry1 += share[t];
-        else carry2 += share[t];
-      } else if (tap.dy == 1) {
-        b.out1[x + tap.dx * dir + kPad] += share[t];
-      } else {
-        b.out2[x + tap.dx * dir + kPad] += share[t];
-      }
+      lane.out2[x + tap.dx * kDir] += share[t];
     }
   }
-  // The same-row error that ran past the end goes down to the last pixel's neighbour below.
-  b.out1[(dir > 0 ? w - 1 : 0) + kPad] += carry1 + carry2;
-  if (!kWave || w <= kChunk) {
-    fold_left(b.out1);
-    if constexpr (K.rows == 3) fold_left(b.out2);
-  }
-  fold_right(b.out1, w);
-  if constexpr (K.rows == 3) fold_right(b.out2, w);
-  if constexpr (kWave) wave->publish(y, w);
 }
 
-template <const Kernel& K, bool kBilevel>
-LevelFrame diffuse(const Frame<float>& linear, const FixedLevels& L, Scan scan, int threads) {
+// Rows y0 … y0+kRows-1 in one pass, each kLag pixels behind the one above: the pixel
+// chains of different rows are independent, so the core overlaps them, where one row
+// alone waits on its own carry from pixel to pixel. Row r takes pixel p at tick
+// t = p + r·kLag; by then the row above has finished p + reach, the last pixel that
+// sends error to p. With kThreaded the first row also follows row y0-1 on another thread
+// through the wavefront counters, at kChunk granularity. The arithmetic per pixel is the
+// same whatever kRows, kThreaded or the thread count, so the output is too.
+template <const Kernel& K, class Decide, int kRows, int kDir, bool kThreaded>
+void diffuse_rows(const Image& im, const Decide& d, int y0, int32_t* pre) {
+  constexpr int kReach = K.reach();
+  constexpr int kLag = kReach + 1;
+  const int w = im.w;
+  std::array<Lane, kRows> lanes;
+#pragma GCC unroll 4
+  for (int r = 0; r < kRows; ++r) {
+    const int y = y0 + r;
+    Lane& lane = lanes[r];
+    // Errors from the rows above that are final now go into the row's input at once;
+    // those of rows still running (in this pass, or on another thread) are read live.
+    const bool live1 = r >= 1 || kThreaded, live2 = K.rows == 3 && (r >= 2 || kThreaded);
+    const int32_t* in1 = y >= 1 ? im.slot(y - 1, 0) : im.zeros + kPad;
+    const int32_t* in2 = y >= 2 ? im.slot(y - 2, 1) : im.zeros + kPad;
+    lane.in1 = live1 ? in1 : im.zeros + kPad;
+    lane.in2 = live2 ? in2 : im.zeros + kPad;
+    lane.out1 = im.slot(y, 0);
+    lane.out2 = im.slot(y, 1);
+    std::fill(lane.out1 - kPad, lane.out1 + w + kPad, 0);
+    if constexpr (K.rows == 3) std::fill(lane.out2 - kPad, lane.out2 + w + kPad, 0);
+    lane.dst = im.dst.row(y);
+    int32_t* value = pre + static_cast<size_t>(r) * w;
+    const float* src = im.src.row(y);
+    for (int x = 0; x < w; ++x) value[x] = static_cast<int32_t>(std::clamp(src[x], im.lo, im.hi) * kOne + 0.5f);
+    if (!live1) {
+      for (int x = 0; x < w; ++x) value[x] += in1[x];
+    }
+    if (K.rows == 3 && !live2) {
+      for (int x = 0; x < w; ++x) value[x] += in2[x];
+    }
+    lane.pre = value;
+  }
+
+  auto pixel = [&](Lane& lane, int r, int p) __attribute__((always_inline)) {
+    const int x = kDir > 0 ? p : w - 1 - p;
+    int32_t u = lane.pre[x] + lane.carry1;
+    if (r >= 1 || kThreaded) u += lane.in1[x];
+    if (K.rows == 3 && (r >= 2 || kThreaded)) u += lane.in2[x];
+    diffuse_pixel<K, kDir>(u, x, d, lane);
+  };
+  // Ticks where some row starts, ends or folds its left edge (which must happen before
+  // the row below reads pixel 0) check every row; the ticks between run them all plainly.
+  auto edge_tick = [&](int t) {
+#pragma GCC unroll 4
+    for (int r = 0; r < kRows; ++r) {
+      const int p = t - r * kLag;
+      if (p < 0 || p >= w) continue;
+      Lane& lane = lanes[r];
+      if (kDir > 0 && p == kLag) {
+        fold_left(lane.out1);
+        if constexpr (K.rows == 3) fold_left(lane.out2);
+      }
+      pixel(lane, r, p);
+      if (p == w - 1) {
+        // The same-row error that ran past the end goes down to the last pixel's neighbour below.
+        lane.out1[kDir > 0 ? w - 1 : 0] += lane.carry1 + lane.carry2;
+        if (kDir < 0 || w <= kLag) {
+          fold_left(lane.out1);
+          if constexpr (K.rows == 3) fold_left(lane.out2);
+        }
+        fold_right(lane.out1, w);
+        if constexpr (K.rows == 3) fold_right(lane.out2, w);
+      }
+    }
+  };
+  const int last = y0 + kRows - 1;
+  auto sync = [&](int t) {
+    if constexpr (kThreaded) {
+      if (t % kChunk == 0) {
+        im.wave->publish(last, std::clamp(t - (kRows - 1) * kLag, 0, w));
+        if (y0 > 0) im.wave->wait(y0 - 1, std::min(w, t + kChunk + kReach));
+      }
+    }
+  };
+  const int span = w + (kRows - 1) * kLag;
+  const int plain_begin = std::min(span, kRows * kLag + 1);
+  const int plain_end = std::max(plain_begin, w - 1);
+  int t = 0;
+  for (; t < plain_begin; ++t) {
+    sync(t);
+    edge_tick(t);
+  }
+  while (t < plain_end) {
+    sync(t);
+    const int stop = kThreaded ? std::min(plain_end, (t / kChunk + 1) * kChunk) : plain_end;
+    for (; t < stop; ++t) {
+#pragma GCC unroll 4
+      for (int r = 0; r < kRows; ++r) pixel(lanes[r], r, t - r * kLag);
+    }
+  }
+  for (; t < span; ++t) {
+    sync(t);
+    edge_tick(t);
+  }
+  if constexpr (kThreaded) im.wave->publish(last, w);
+}
+
+// Rows diffused together in one pass of a raster scan.
+constexpr int kRowsPerPass = 2;
+
+template <const Kernel& K, class Decide>
+LevelFrame diffuse(const Frame<float>& linear, const FixedLevels& L, const Decide& d, Scan scan, int threads) {
   const int w = linear.width(), h = linear.height();
   LevelFrame out(w, h, 1);
   if (w == 0 || h == 0) return out;
   if (scan == Scan::kSerpentine) threads = 1;
   threads = std::clamp(threads, 1, std::min(h, 64));
   // Ring of per-row outgoing buffers. Row s writes only its own; a slot is reused by row
-  // s + R only after every row that reads it has finished (see the wavefront notes).
-  const int ring = threads + 3;
+  // s + ring only after every row that reads it has finished: when a thread starts a
+  // pass, its previous pass (threads passes back) and every pass before are done.
+  const int ring = threads * kRowsPerPass + 3;
   const size_t stride = static_cast<size_t>(w) + 2 * kPad;
   std::vector<int32_t> buffers(static_cast<size_t>(ring) * 2 * stride, 0);
   const std::vector<int32_t> zeros(stride, 0);
-  auto slot = [&](int row, int d) { return buffers.data() + (static_cast<size_t>(row % ring) * 2 + d) * stride; };
-  auto rows_of = [&](int y) {
-    RowBuffers b;
-    b.in1 = y >= 1 ? slot(y - 1, 0) : zeros.data();
-    b.in2 = y >= 2 ? slot(y - 2, 1) : zeros.data();
-    b.out1 = slot(y, 0);
-    b.out2 = slot(y, 1);
-    return b;
-  };
-  if (threads == 1) {
-    std::vector<int32_t> value(w);
+  const float lo = static_cast<float>(L.lo) / kOne, hi = static_cast<float>(L.hi) / kOne;
+  Wavefront wave(threads > 1 ? h : 0);
+  const Image im{linear, out, w, h, lo, hi, buffers.data(), stride, ring, zeros.data(), &wave};
+  std::vector<int32_t> pre(static_cast<size_t>(kRowsPerPass) * w);
+  if (scan == Scan::kSerpentine) {
     for (int y = 0; y < h; ++y) {
-      const int dir = (scan == Scan::kSerpentine && (y & 1)) ? -1 : 1;
-      diffuse_row<K, kBilevel, false>(linear.row(y), out.row(y), value.data(), w, y, dir, rows_of(y), L, nullptr);
+      if (y & 1) diffuse_rows<K, Decide, 1, -1, false>(im, d, y, pre.data());
+      else diffuse_rows<K, Decide, 1, 1, false>(im, d, y, pre.data());
     }
     return out;
   }
-  Wavefront wave(h);
+  // Passes of kRowsPerPass rows, then single rows for the remainder.
+  const int full = h / kRowsPerPass, passes = full + h % kRowsPerPass;
+  auto first_row = [&](int pass) { return pass < full ? pass * kRowsPerPass : full * kRowsPerPass + (pass - full); };
+  if (threads == 1) {
+    for (int pass = 0; pass < passes; ++pass) {
+      if (pass < full) diffuse_rows<K, Decide, kRowsPerPass, 1, false>(im, d, first_row(pass), pre.data());
+      else diffuse_rows<K, Decide, 1, 1, false>(im, d, first_row(pass), pre.data());
+    }
+    return out;
+  }
   auto worker = [&](int first) {
-    std::vector<int32_t> value(w);
-    for (int y = first; y < h; y += threads) {
-      diffuse_row<K, kBilevel, true>(linear.row(y), out.row(y), value.data(), w, y, 1, rows_of(y), L, &wave);
+    std::vector<int32_t> own(static_cast<size_t>(kRowsPerPass) * w);
+    for (int pass = first; pass < passes; pass += threads) {
+      if (pass < full) diffuse_rows<K, Decide, kRowsPerPass, 1, true>(im, d, first_row(pass), own.data());
+      else diffuse_rows<K, Decide, 1, 1, true>(im, d, first_row(pass), own.data());
     }
   };
   std::vector<std::thread> pool;
@@ -269,8 +428,9 @@ LevelFrame diffuse(const Frame<float>& linear, const FixedLevels& L, Scan scan, 
 template <const Kernel& K>
 LevelFrame dispatch_levels(const Frame<float>& linear, const LevelTable& levels, const DiffusionOptions& o) {
   const FixedLevels L(levels);
-  if (levels.levels() == 2) return diffuse<K, true>(linear, L, o.scan, o.threads);
-  return diffuse<K, false>(linear, L, o.scan, o.threads);
+  if (levels.levels() == 2) return diffuse<K>(linear, L, TwoLevels(L), o.scan, o.threads);
+  if (levels.levels() <= 4) return diffuse<K>(linear, L, FewLevels<4>(L), o.scan, o.threads);
+  return diffuse<K>(linear, L, ManyLevels(L), o.scan, o.threads);
 }
 
 }  // namespace
