@@ -41,6 +41,25 @@ void release(Urb& u) {
 
 }  // namespace
 
+// The URBs of one open file description of the device node. usbdevfs keeps them per
+// open file: a handle reaps only what it submitted, DISCARDURB finds only its own URBs,
+// and closing the file cancels what it left pending. umockdev's preload opens one
+// socket connection per open(), so its UMockdevIoctlClient is exactly that file (dup()ed
+// descriptors share it, as they share the kernel's file). umockdev 0.17 signals nothing
+// when a client closes (no "client-vanished", no notify); its "connected" property just
+// turns false, so closed files are swept (sweep_closed_files) whenever the bridge runs.
+struct OpenFile {
+  std::deque<Urb> done;  // answered, waiting to be reaped
+  std::list<Urb> held;   // unanswered: the device did not respond (yet)
+};
+
+void release(OpenFile& f) {
+  for (Urb& u : f.done) release(u);
+  for (Urb& u : f.held) release(u);
+  f.done.clear();
+  f.held.clear();
+}
+
 struct Slot {
   UmockdevBridge::Impl* impl = nullptr;
   std::shared_ptr<usb::UsbDevice> device;
@@ -48,8 +67,7 @@ struct Slot {
   UMockdevIoctlBase* handler = nullptr;
   bool connected = true;
   std::string kernel_driver;
-  std::deque<Urb> done;  // answered, waiting to be reaped
-  std::list<Urb> held;   // unanswered: the device did not respond (yet)
+  std::map<UMockdevIoctlClient*, OpenFile> files;  // each client referenced while listed
   UrbCounters counters;
 };
 
@@ -132,16 +150,17 @@ bool answer(Slot& slot, Urb& u, const uint8_t* buf) {
   return true;
 }
 
-// Polls held IN transfers again (a device that had nothing to send may have data now).
-void retry_held_in(Slot& slot) {
-  for (auto it = slot.held.begin(); it != slot.held.end();) {
+// Polls the file's held IN transfers again (a device that had nothing to send may have
+// data now).
+void retry_held_in(Slot& slot, OpenFile& file) {
+  for (auto it = file.held.begin(); it != file.held.end();) {
     if (!(it->endpoint & 0x80) || it->type == USBDEVFS_URB_TYPE_CONTROL) {
       ++it;
       continue;
     }
     if (answer(slot, *it, nullptr)) {
-      slot.done.push_back(*it);
-      it = slot.held.erase(it);
+      file.done.push_back(*it);
+      it = file.held.erase(it);
     } else {
       ++it;
     }
@@ -161,9 +180,33 @@ void complete_reap(UMockdevIoctlClient* client, UMockdevIoctlData* arg, Urb u) {
   release(u);
 }
 
+// Drops the files whose descriptors were closed: the kernel kills their pending URBs, and
+// nobody can reap them any more. Counted as discarded.
+void sweep_closed_files(Slot& slot) {
+  for (auto it = slot.files.begin(); it != slot.files.end();) {
+    if (umockdev_ioctl_client_get_connected(it->first)) {
+      ++it;
+      continue;
+    }
+    slot.counters.discarded += it->second.held.size();
+    release(it->second);
+    g_object_unref(it->first);
+    it = slot.files.erase(it);
+  }
+}
+
+// The URB lists of `client`'s open file, created when the file first issues an ioctl.
+OpenFile& open_file(Slot& slot, UMockdevIoctlClient* client) {
+  auto [it, inserted] = slot.files.try_emplace(client);
+  if (inserted) g_object_ref(client);  // so the key cannot be reused while listed
+  return it->second;
+}
+
 gboolean on_ioctl(UMockdevIoctlBase*, UMockdevIoctlClient* client, gpointer user_data) {
   Slot& slot = *static_cast<Slot*>(user_data);
   std::lock_guard lock(slot.impl->mutex);
+  sweep_closed_files(slot);
+  OpenFile& file = open_file(slot, client);
   const gulong request = umockdev_ioctl_client_get_request(client);
   UMockdevIoctlData* arg = umockdev_ioctl_client_get_arg(client);
   GError* error = nullptr;
@@ -189,10 +232,10 @@ gboolean on_ioctl(UMockdevIoctlBase*, UMockdevIoctlClient* client, gpointer user
       return finish(0, 0);
     case USBDEVFS_REAPURB:
     case USBDEVFS_REAPURBNDELAY: {
-      if (slot.done.empty()) retry_held_in(slot);
-      if (slot.done.empty()) return finish(-1, slot.connected ? EAGAIN : ENODEV);
-      Urb u = slot.done.front();
-      slot.done.pop_front();
+      if (file.done.empty()) retry_held_in(slot, file);
+      if (file.done.empty()) return finish(-1, slot.connected ? EAGAIN : ENODEV);
+      Urb u = file.done.front();
+      file.done.pop_front();
       ++slot.counters.reaped;
       complete_reap(client, data, u);
       g_object_unref(data);
@@ -266,9 +309,9 @@ gboolean on_ioctl(UMockdevIoctlBase*, UMockdevIoctlClient* client, gpointer user
       ++slot.counters.submitted;
       const uint8_t* bytes = u.buffer ? u.buffer->data : nullptr;
       if (answer(slot, u, bytes)) {
-        slot.done.push_back(u);
+        file.done.push_back(u);
       } else {
-        slot.held.push_back(u);
+        file.held.push_back(u);
       }
       return finish(0, 0);
     }
@@ -276,12 +319,12 @@ gboolean on_ioctl(UMockdevIoctlBase*, UMockdevIoctlClient* client, gpointer user
       // The host cancels a URB (libusb does on timeout): the kernel gives it back with
       // -ENOENT at the next reap. The ioctl argument is the URB's address in the host.
       const gulong addr = *reinterpret_cast<const gulong*>(arg->data);
-      for (auto it = slot.held.begin(); it != slot.held.end(); ++it) {
+      for (auto it = file.held.begin(); it != file.held.end(); ++it) {
         if (it->urb->client_addr == addr) {
           it->status = -ENOENT;
           it->actual = 0;
-          slot.done.push_back(*it);
-          slot.held.erase(it);
+          file.done.push_back(*it);
+          file.held.erase(it);
           ++slot.counters.discarded;
           return finish(0, 0);
         }
@@ -310,12 +353,14 @@ std::string hex(const std::vector<uint8_t>& bytes) {
 void UmockdevBridge::Impl::disconnect(Slot& slot) {
   if (!slot.connected) return;
   slot.connected = false;
-  for (Urb& u : slot.held) {
-    u.status = -ESHUTDOWN;
-    u.actual = 0;
-    slot.done.push_back(u);
+  for (auto& [client, file] : slot.files) {
+    for (Urb& u : file.held) {
+      u.status = -ESHUTDOWN;
+      u.actual = 0;
+      file.done.push_back(u);
+    }
+    file.held.clear();
   }
-  slot.held.clear();
   umockdev_testbed_uevent(testbed, slot.syspath.c_str(), "remove");
   umockdev_testbed_remove_device(testbed, slot.syspath.c_str());
 }
@@ -341,8 +386,10 @@ UmockdevBridge::~UmockdevBridge() {
     umockdev_testbed_detach_ioctl(impl_->testbed, node.c_str(), &error);
     if (error) g_error_free(error);
     g_object_unref(slot->handler);
-    for (Urb& u : slot->done) release(u);
-    for (Urb& u : slot->held) release(u);
+    for (auto& [client, file] : slot->files) {
+      release(file);
+      g_object_unref(client);
+    }
   }
   g_object_unref(impl_->testbed);
 }
@@ -437,7 +484,9 @@ std::string UmockdevBridge::kernel_driver(const std::string& devnode) const {
 UrbCounters UmockdevBridge::counters(const std::string& devnode) const {
   std::lock_guard lock(impl_->mutex);
   auto it = impl_->slots.find(devnode);
-  return it == impl_->slots.end() ? UrbCounters{} : it->second->counters;
+  if (it == impl_->slots.end()) return {};
+  sweep_closed_files(*it->second);
+  return it->second->counters;
 }
 
 std::string UmockdevBridge::root_dir() const {

@@ -11,6 +11,10 @@
 // Timeouts, stalls, short transfers and disconnects the device reports (TransferStatus)
 // become what the kernel would give libusb: held URBs the host must cancel, -EPIPE,
 // short actual_length, and ENODEV/-ESHUTDOWN plus a udev "remove" event.
+//
+// As in usbdevfs, URBs belong to the open file they were submitted on: several handles on
+// one device (two libusb handles, or libusb and hidapi) each reap and discard only their
+// own, and URBs still pending when a file is closed are cancelled.
 #pragma once
 
 #include <memory>
@@ -30,7 +34,7 @@ struct PlugOptions {
 struct UrbCounters {
   uint64_t submitted = 0;
   uint64_t reaped = 0;
-  uint64_t discarded = 0;
+  uint64_t discarded = 0;  // cancelled by DISCARDURB, or pending when their file was closed
   uint64_t control = 0;
   uint64_t bulk_out_bytes = 0;
 };

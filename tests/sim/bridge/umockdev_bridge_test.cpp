@@ -6,9 +6,16 @@
 #include <gtest/gtest.h>
 #include <libusb.h>
 
+#include <fcntl.h>
+#include <linux/usbdevice_fs.h>
+#include <sys/ioctl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <chrono>
 #include <cstring>
 #include <deque>
+#include <thread>
 
 namespace phosphor::sim {
 namespace {
@@ -228,6 +235,138 @@ TEST_F(UmockdevBridgeTest, UnplugDuringAPendingTransferEndsIt) {
   }
   EXPECT_EQ(done, 1 + LIBUSB_TRANSFER_NO_DEVICE);
   libusb_free_transfer(t);
+}
+
+// usbdevfs keeps URBs per open file: two handles on one device each reap only what they
+// submitted, whatever the order, and closing one cancels its pending URBs without
+// touching the other's. Raw ioctls, so the order is exactly the test's.
+// A control URB for request `request` with `length` bytes of data after the SETUP packet
+// in `buffer` (which must hold 8 + length bytes).
+usbdevfs_urb control_urb(unsigned char* buffer, uint8_t request_type, uint8_t request, uint16_t length) {
+  std::memset(buffer, 0, 8 + length);
+  buffer[0] = request_type;
+  buffer[1] = request;
+  buffer[6] = static_cast<unsigned char>(length & 0xff);
+  buffer[7] = static_cast<unsigned char>(length >> 8);
+  usbdevfs_urb urb{};
+  urb.type = USBDEVFS_URB_TYPE_CONTROL;
+  urb.endpoint = 0;
+  urb.buffer = buffer;
+  urb.buffer_length = 8 + length;
+  return urb;
+}
+
+usbdevfs_urb* reap(int fd) {
+  void* urb = nullptr;
+  return ::ioctl(fd, USBDEVFS_REAPURBNDELAY, &urb) == 0 ? static_cast<usbdevfs_urb*>(urb) : nullptr;
+}
+
+TEST_F(UmockdevBridgeTest, EachOpenFileReapsOnlyItsOwnUrbs) {
+  {
+    std::lock_guard lock(bridge.device_mutex());
+    device->stored = {0xA1, 0xA2, 0xA3};
+  }
+  const int a = ::open(node.c_str(), O_RDWR), b = ::open(node.c_str(), O_RDWR);
+  ASSERT_GE(a, 0);
+  ASSERT_GE(b, 0);
+  unsigned char a_buffer[8 + 16], b_buffer[8 + 16], silent_buffer[8 + 4];
+  usbdevfs_urb read_on_a = control_urb(a_buffer, 0xc1, 0x01, 16);
+  unsigned char bulk[4] = {0xB1, 0xB2, 0xB3, 0xB4};
+  usbdevfs_urb write_on_b{};
+  write_on_b.type = USBDEVFS_URB_TYPE_BULK;
+  write_on_b.endpoint = 0x01;
+  write_on_b.buffer = bulk;
+  write_on_b.buffer_length = sizeof bulk;
+  usbdevfs_urb read_on_b = control_urb(b_buffer, 0xc1, 0x01, 16);
+
+  // a submits first, then b twice; b reaps first and must get its own two, in order.
+  ASSERT_EQ(::ioctl(a, USBDEVFS_SUBMITURB, &read_on_a), 0);
+  ASSERT_EQ(::ioctl(b, USBDEVFS_SUBMITURB, &write_on_b), 0);
+  ASSERT_EQ(::ioctl(b, USBDEVFS_SUBMITURB, &read_on_b), 0);
+  usbdevfs_urb* got = reap(b);
+  ASSERT_EQ(got, &write_on_b);
+  EXPECT_EQ(got->status, 0);
+  EXPECT_EQ(got->actual_length, 4);
+  got = reap(b);
+  ASSERT_EQ(got, &read_on_b);
+  EXPECT_EQ(got->actual_length, 3);
+  EXPECT_EQ(b_buffer[8], 0xA1);
+  void* none = nullptr;
+  EXPECT_EQ(::ioctl(b, USBDEVFS_REAPURBNDELAY, &none), -1);
+  EXPECT_EQ(errno, EAGAIN);  // a's URB is not b's to reap
+  got = reap(a);
+  ASSERT_EQ(got, &read_on_a);
+  EXPECT_EQ(got->actual_length, 3);
+  EXPECT_EQ(std::memcmp(a_buffer + 8, "\xA1\xA2\xA3", 3), 0);
+
+  // A URB the device never answers, left pending on a when a closes: the bridge cancels
+  // it, and b neither reaps it nor can discard it.
+  usbdevfs_urb silent = control_urb(silent_buffer, 0xc1, 0x04, 4);
+  ASSERT_EQ(::ioctl(a, USBDEVFS_SUBMITURB, &silent), 0);
+  EXPECT_EQ(::ioctl(b, USBDEVFS_DISCARDURB, &silent), -1);
+  EXPECT_EQ(errno, EINVAL);
+  ::close(a);
+  // umockdev notices the closed socket on its own thread.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (bridge.counters(node).discarded == 0 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  EXPECT_EQ(bridge.counters(node).discarded, 1u);
+  EXPECT_EQ(::ioctl(b, USBDEVFS_REAPURBNDELAY, &none), -1);
+  EXPECT_EQ(errno, EAGAIN);
+  ::close(b);
+}
+
+// Two libusb handles on one device, their asynchronous transfers in flight together:
+// each completes on its own handle with its own data.
+TEST_F(UmockdevBridgeTest, TwoLibusbHandlesInterleaveTransfers) {
+  open();
+  libusb_device_handle* second = libusb_open_device_with_vid_pid(ctx, 0x1209, 0x0001);
+  ASSERT_NE(second, nullptr);
+  struct Done {
+    int completed = 0;
+    libusb_device_handle* on = nullptr;
+    libusb_transfer_status status = LIBUSB_TRANSFER_ERROR;
+    int actual = -1;
+  };
+  auto callback = [](libusb_transfer* t) {
+    auto* d = static_cast<Done*>(t->user_data);
+    d->completed = 1;
+    d->on = t->dev_handle;
+    d->status = t->status;
+    d->actual = t->actual_length;
+  };
+  std::vector<unsigned char> out(3000, 0x5A);
+  unsigned char control[8 + 8] = {};
+  libusb_fill_control_setup(control, 0xc1, 0x01, 0, 0, 8);
+  Done bulk_done, control_done;
+  libusb_transfer* bulk = libusb_alloc_transfer(0);
+  libusb_transfer* ctrl = libusb_alloc_transfer(0);
+  libusb_fill_bulk_transfer(bulk, handle, 0x01, out.data(), static_cast<int>(out.size()), callback, &bulk_done, 1000);
+  libusb_fill_control_transfer(ctrl, second, control, callback, &control_done, 1000);
+  {
+    std::lock_guard lock(bridge.device_mutex());
+    device->stored = {1, 2, 3, 4, 5, 6};
+  }
+  ASSERT_EQ(libusb_submit_transfer(bulk), 0);
+  ASSERT_EQ(libusb_submit_transfer(ctrl), 0);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (!(bulk_done.completed && control_done.completed) && std::chrono::steady_clock::now() < deadline) {
+    timeval tv{0, 100000};
+    libusb_handle_events_timeout_completed(ctx, &tv, nullptr);
+  }
+  EXPECT_EQ(bulk_done.on, handle);
+  EXPECT_EQ(bulk_done.status, LIBUSB_TRANSFER_COMPLETED);
+  EXPECT_EQ(bulk_done.actual, 3000);
+  EXPECT_EQ(control_done.on, second);
+  EXPECT_EQ(control_done.status, LIBUSB_TRANSFER_COMPLETED);
+  EXPECT_EQ(control_done.actual, 6);
+  EXPECT_EQ(std::memcmp(libusb_control_transfer_get_data(ctrl), "\x01\x02\x03\x04\x05\x06", 6), 0);
+  libusb_free_transfer(bulk);
+  libusb_free_transfer(ctrl);
+  libusb_close(second);
+  std::lock_guard lock(bridge.device_mutex());
+  EXPECT_EQ(device->received.size(), 3000u);
 }
 
 TEST(UmockdevBridgeKernelDriver, LibusbDetachesABoundKernelDriver) {
