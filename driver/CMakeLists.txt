@@ -11,6 +11,7 @@ add_library(phosphor_driver
   frame_pump.cpp
   protocol/gud.cpp
   protocol/gud_pixels.cpp
+  protocol/usbip.cpp
   usb/gud_status.cpp
   usb/gud_host.cpp
   usb/gud_transport.cpp

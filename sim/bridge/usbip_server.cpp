@@ -13,73 +13,26 @@
 #include <algorithm>
 #include <array>
 
+#include "driver/protocol/usbip.h"
+
 namespace phosphor::sim::bridge {
 
 namespace {
 
-constexpr uint16_t kProtocolVersion = 0x0111;
-constexpr uint16_t kOpReqDevlist = 0x8005;
-constexpr uint16_t kOpRepDevlist = 0x0005;
-constexpr uint16_t kOpReqImport = 0x8003;
-constexpr uint16_t kOpRepImport = 0x0003;
-constexpr uint32_t kCmdSubmit = 1;
-constexpr uint32_t kCmdUnlink = 2;
-constexpr uint32_t kRetSubmit = 3;
-constexpr uint32_t kRetUnlink = 4;
-constexpr uint32_t kDirIn = 1;
-constexpr size_t kHeaderSize = 48;
 // Bound on one transfer's buffer: the largest GUD strip the host may send (64 MiB) plus
 // room; anything larger is a broken client and ends the connection before allocating.
 constexpr uint32_t kMaxTransferLength = 80u * 1024 * 1024;
 constexpr int kInPollMs = 5;
 
-void put16(std::vector<uint8_t>& b, uint16_t v) {
-  b.push_back(static_cast<uint8_t>(v >> 8));
-  b.push_back(static_cast<uint8_t>(v));
-}
-void put32(std::vector<uint8_t>& b, uint32_t v) {
-  put16(b, static_cast<uint16_t>(v >> 16));
-  put16(b, static_cast<uint16_t>(v));
-}
-uint32_t get32(const uint8_t* p) {
-  return (uint32_t{p[0]} << 24) | (uint32_t{p[1]} << 16) | (uint32_t{p[2]} << 8) | p[3];
-}
-uint16_t get16(const uint8_t* p) { return static_cast<uint16_t>((p[0] << 8) | p[1]); }
+using usbip::read_exact;
+using usbip::send_all;
 
-bool read_all(int fd, void* buf, size_t n) {
-  auto* p = static_cast<uint8_t*>(buf);
-  while (n > 0) {
-    const ssize_t r = ::read(fd, p, n);
-    if (r < 0 && errno == EINTR) continue;
-    if (r <= 0) return false;
-    p += r;
-    n -= static_cast<size_t>(r);
-  }
-  return true;
-}
-
-bool write_all(int fd, const void* buf, size_t n) {
-  const auto* p = static_cast<const uint8_t*>(buf);
-  while (n > 0) {
-    const ssize_t r = ::send(fd, p, n, MSG_NOSIGNAL);
-    if (r < 0 && errno == EINTR) continue;
-    if (r <= 0) return false;
-    p += r;
-    n -= static_cast<size_t>(r);
-  }
-  return true;
-}
-
-struct Interfaces {
-  std::vector<std::array<uint8_t, 3>> list;  // class, subclass, protocol
-};
-
-Interfaces interfaces_of(const std::vector<uint8_t>& c) {
-  Interfaces out;
+std::vector<usbip::InterfaceRecord> interfaces_of(const std::vector<uint8_t>& c) {
+  std::vector<usbip::InterfaceRecord> out;
   for (size_t at = 0; at + 2 <= c.size();) {
     const size_t len = c[at];
     if (len < 2 || at + len > c.size()) break;
-    if (c[at + 1] == 4 && len >= 9) out.list.push_back({c[at + 5], c[at + 6], c[at + 7]});
+    if (c[at + 1] == 4 && len >= 9) out.push_back({c[at + 5], c[at + 6], c[at + 7]});
     at += len;
   }
   return out;
@@ -95,23 +48,24 @@ struct Held {
 }  // namespace
 
 std::vector<uint8_t> usbip_device_record(const usb::Descriptors& d, usb::Speed speed, const std::string& busid) {
-  std::vector<uint8_t> r(256 + 32, 0);
-  const std::string path = "/sys/devices/phosphor/usb1/" + busid;
-  std::memcpy(r.data(), path.data(), std::min<size_t>(path.size(), 255));
-  std::memcpy(r.data() + 256, busid.data(), std::min<size_t>(busid.size(), 31));
-  put32(r, 1);                                   // busnum
-  put32(r, 2);                                   // devnum
-  put32(r, speed == usb::Speed::kHigh ? 3 : 2);  // USB_SPEED_HIGH / USB_SPEED_FULL
-  put16(r, d.vendor_id());
-  put16(r, d.product_id());
-  put16(r, d.bcd_device());
-  r.push_back(d.device.size() > 6 ? d.device[4] : 0);
-  r.push_back(d.device.size() > 6 ? d.device[5] : 0);
-  r.push_back(d.device.size() > 6 ? d.device[6] : 0);
-  r.push_back(d.configuration_value());
-  r.push_back(d.device.size() > 17 ? d.device[17] : 1);
-  r.push_back(d.interface_count());
-  return r;
+  usbip::DeviceRecord r;
+  r.path = "/sys/devices/phosphor/usb1/" + busid;
+  r.busid = busid;
+  r.busnum = 1;
+  r.devnum = 2;
+  r.speed = speed == usb::Speed::kHigh ? 3 : 2;  // USB_SPEED_HIGH / USB_SPEED_FULL
+  r.vendor = d.vendor_id();
+  r.product = d.product_id();
+  r.bcd_device = d.bcd_device();
+  r.device_class = d.device.size() > 6 ? d.device[4] : 0;
+  r.device_subclass = d.device.size() > 6 ? d.device[5] : 0;
+  r.device_protocol = d.device.size() > 6 ? d.device[6] : 0;
+  r.configuration_value = d.configuration_value();
+  r.num_configurations = d.device.size() > 17 ? d.device[17] : 1;
+  r.num_interfaces = d.interface_count();
+  std::vector<uint8_t> out;
+  usbip::append(out, r);
+  return out;
 }
 
 UsbipServer::UsbipServer(std::shared_ptr<usb::UsbDevice> device, UsbipServerOptions options)
@@ -192,33 +146,29 @@ Status UsbipServer::serve_client(int fd, bool& imported) {
   const usb::Descriptors& d = device_->descriptors();
   // Operation phase: device list and import requests.
   while (!imported) {
-    uint8_t op[8];
-    if (!read_all(fd, op, sizeof op)) return Status::Ok();  // the client went away
-    const uint16_t code = get16(op + 2);
-    if (code == kOpReqDevlist) {
+    uint8_t op[usbip::kOpHeaderSize];
+    if (!read_exact(fd, op, sizeof op)) return Status::Ok();  // the client went away
+    const uint16_t code = usbip::parse_op_header(op).code;
+    if (code == usbip::kOpReqDevlist) {
       std::vector<uint8_t> rep;
-      put16(rep, kProtocolVersion);
-      put16(rep, kOpRepDevlist);
-      put32(rep, 0);
-      put32(rep, 1);
+      usbip::append(rep, usbip::OpHeader{usbip::kProtocolVersion, usbip::kOpRepDevlist, 0});
+      usbip::append_device_count(rep, 1);
       const auto record = usbip_device_record(d, device_->speed(), options_.busid);
       rep.insert(rep.end(), record.begin(), record.end());
-      for (const auto& i : interfaces_of(d.configuration).list) rep.insert(rep.end(), {i[0], i[1], i[2], 0});
-      if (!write_all(fd, rep.data(), rep.size())) return Status::Ok();
-    } else if (code == kOpReqImport) {
-      char busid[32];
-      if (!read_all(fd, busid, sizeof busid)) return Status::Ok();
-      busid[31] = 0;
-      std::vector<uint8_t> rep;
-      put16(rep, kProtocolVersion);
-      put16(rep, kOpRepImport);
+      for (const usbip::InterfaceRecord& i : interfaces_of(d.configuration)) usbip::append(rep, i);
+      if (!send_all(fd, rep)) return Status::Ok();
+    } else if (code == usbip::kOpReqImport) {
+      char busid[usbip::kBusidSize];
+      if (!read_exact(fd, busid, sizeof busid)) return Status::Ok();
+      busid[sizeof busid - 1] = 0;
       const bool match = options_.busid == busid;
-      put32(rep, match ? 0 : 1);
+      std::vector<uint8_t> rep;
+      usbip::append(rep, usbip::OpHeader{usbip::kProtocolVersion, usbip::kOpRepImport, match ? 0u : 1u});
       if (match) {
         const auto record = usbip_device_record(d, device_->speed(), options_.busid);
         rep.insert(rep.end(), record.begin(), record.end());
       }
-      if (!write_all(fd, rep.data(), rep.size())) return Status::Ok();
+      if (!send_all(fd, rep)) return Status::Ok();
       if (!match) return Status::Ok();
       imported = true;
       std::lock_guard lock(stats_mutex_);
@@ -235,21 +185,15 @@ Status UsbipServer::serve_client(int fd, bool& imported) {
   std::list<Held> held;
   std::vector<uint8_t> data;
   auto reply = [&](uint32_t seqnum, int status, const std::vector<uint8_t>& in_data, uint32_t actual) {
+    usbip::RetSubmit h;
+    h.basic.seqnum = seqnum;
+    h.status = status;
+    h.actual_length = actual;
     std::vector<uint8_t> r;
-    r.reserve(kHeaderSize + in_data.size());
-    put32(r, kRetSubmit);
-    put32(r, seqnum);
-    put32(r, 0);
-    put32(r, 0);
-    put32(r, 0);
-    put32(r, static_cast<uint32_t>(status));
-    put32(r, actual);
-    put32(r, 0);  // start_frame
-    put32(r, 0);  // number_of_packets
-    put32(r, 0);  // error_count
-    r.resize(kHeaderSize, 0);
+    r.reserve(usbip::kHeaderSize + in_data.size());
+    usbip::append(r, h);
     r.insert(r.end(), in_data.begin(), in_data.end());
-    return write_all(fd, r.data(), r.size());
+    return send_all(fd, r);
   };
 
   for (;;) {
@@ -284,11 +228,12 @@ Status UsbipServer::serve_client(int fd, bool& imported) {
       }
       continue;
     }
-    uint8_t h[kHeaderSize];
-    if (!read_all(fd, h, sizeof h)) return Status::Ok();  // detached
-    const uint32_t command = get32(h), seqnum = get32(h + 4), direction = get32(h + 12), ep = get32(h + 16);
-    if (command == kCmdUnlink) {
-      const uint32_t victim = get32(h + 20);
+    uint8_t h[usbip::kHeaderSize];
+    if (!read_exact(fd, h, sizeof h)) return Status::Ok();  // detached
+    const usbip::BasicHeader basic = usbip::parse_basic(h);
+    const uint32_t seqnum = basic.seqnum, ep = basic.ep;
+    if (basic.command == usbip::kCmdUnlink) {
+      const uint32_t victim = usbip::parse_cmd_unlink(h).unlink_seqnum;
       int status = 0;
       for (auto it = held.begin(); it != held.end(); ++it) {
         if (it->seqnum == victim) {
@@ -301,26 +246,24 @@ Status UsbipServer::serve_client(int fd, bool& imported) {
         std::lock_guard lock(stats_mutex_);
         ++stats_.unlinks;
       }
-      std::vector<uint8_t> r;
-      put32(r, kRetUnlink);
-      put32(r, seqnum);
-      put32(r, 0);
-      put32(r, 0);
-      put32(r, 0);
-      put32(r, static_cast<uint32_t>(status));
-      r.resize(kHeaderSize, 0);
-      if (!write_all(fd, r.data(), r.size())) return Status::Ok();
+      usbip::RetUnlink r;
+      r.basic.seqnum = seqnum;
+      r.status = status;
+      std::vector<uint8_t> bytes;
+      usbip::append(bytes, r);
+      if (!send_all(fd, bytes)) return Status::Ok();
       continue;
     }
-    if (command != kCmdSubmit || ep > 15) return Status::Ok();  // protocol violation: drop the client
-    const uint32_t length = get32(h + 24);
-    const uint32_t packets = get32(h + 32);
-    if (length > kMaxTransferLength || (packets != 0 && packets != 0xffffffffu)) {
+    if (basic.command != usbip::kCmdSubmit || ep > 15) return Status::Ok();  // protocol violation: drop the client
+    const usbip::CmdSubmit submit = usbip::parse_cmd_submit(h);
+    const uint32_t length = submit.transfer_buffer_length;
+    const uint32_t packets = submit.number_of_packets;
+    if (length > kMaxTransferLength || (packets != 0 && packets != usbip::kNotIsochronous)) {
       return Status::Ok();  // oversized or isochronous: no simulated device takes either
     }
-    const bool in = direction == kDirIn;
+    const bool in = basic.direction == usbip::kDirIn;
     data.assign(in ? 0 : length, 0);
-    if (!in && length && !read_all(fd, data.data(), length)) return Status::Ok();
+    if (!in && length && !read_exact(fd, data.data(), length)) return Status::Ok();
     {
       std::lock_guard lock(stats_mutex_);
       ++stats_.submits;
@@ -334,7 +277,7 @@ Status UsbipServer::serve_client(int fd, bool& imported) {
     {
       std::lock_guard lock(device_mutex_);
       if (ep == 0) {
-        const usb::SetupPacket setup = usb::SetupPacket::parse(h + 40);
+        const usb::SetupPacket setup = usb::SetupPacket::parse(submit.setup);
         const size_t room = std::min<size_t>(setup.length, length);
         usb::ControlResult r = device_->control(setup, in ? std::span<const uint8_t>{} : std::span<const uint8_t>(data.data(), std::min<size_t>(room, data.size())));
         answered = r.status != usb::TransferStatus::kNoResponse;

@@ -3,6 +3,6 @@ phosphor_test(driver_test
   LIBS phosphor::driver)
 add_subdirectory(hid)
 phosphor_test(driver_gud_test
-  SOURCES protocol/gud_test.cpp usb/gud_transport_test.cpp usb/udev_rule_test.cpp frame_pump_test.cpp
+  SOURCES protocol/gud_test.cpp protocol/usbip_test.cpp usb/gud_transport_test.cpp usb/udev_rule_test.cpp frame_pump_test.cpp
   LIBS phosphor::sim)
 phosphor_umockdev_test(driver_gud_umockdev_test SOURCES usb/gud_umockdev_test.cpp LIBS phosphor::sim)
