@@ -84,46 +84,61 @@ std::vector<HidDeviceInfo> list_hid_devices() {
 
 std::unique_ptr<HidapiTransport> HidapiTransport::open(const std::string& requested_path, const HidOptions& options) {
   init_hidapi();
+  if (!requested_path.empty()) {
+    std::unique_ptr<UsbHidInterface> usb = UsbHidInterface::open(requested_path, /*detach_kernel_driver=*/true);
+    const std::vector<uint8_t> descriptor = usb->read_report_descriptor();
+    return open_interface(requested_path, std::move(usb), descriptor, options);
+  }
+  // Probe only interfaces no kernel driver holds: reading another interface's descriptor
+  // would mean detaching (say) the keyboard's driver. Every interface passed over is
+  // named in the error, with its reason, so an empty result is never a mystery.
+  std::string skipped;
+  std::string denied;
+  std::string access_error;
+  for (const HidDeviceInfo& info : list_hid_devices()) {
+    std::unique_ptr<UsbHidInterface> usb;
+    std::vector<uint8_t> bytes;
+    try {
+      usb = UsbHidInterface::open(info.path, /*detach_kernel_driver=*/false);
+      if (usb->kernel_driver_bound()) {
+        skipped += "; " + info.path + " is held by a kernel driver, not probed (name it with --to hid:" + info.path +
+                   " to detach the driver and use it)";
+        continue;
+      }
+      bytes = usb->read_report_descriptor();
+      if (!has_aux_display_collection(parse(bytes.data(), bytes.size()))) {
+        skipped += "; " + info.path + " is not a bitmapped display (no HID Auxiliary Display collection)";
+        continue;
+      }
+    } catch (const Error& e) {
+      if (e.code() == ErrorCode::kAccess) {
+        denied += " " + info.path;
+        access_error = e.what();
+      } else {
+        skipped += "; " + info.path + " failed: " + e.what();
+      }
+      continue;
+    }
+    return open_interface(info.path, std::move(usb), bytes, options);
+  }
+  if (!denied.empty()) {
+    throw Error(ErrorCode::kAccess, "no HID Auxiliary Display could be opened: permission denied for" + denied +
+                                        " (" + access_error + ")");
+  }
+  throw Error(ErrorCode::kNotFound, "no HID Auxiliary Display found" +
+                                        (skipped.empty() ? std::string(" (no HID interfaces at all)")
+                                                         : "; HID interfaces passed over: " + skipped.substr(2)) +
+                                        "; run 'phosphor list devices'");
+}
+
+std::unique_ptr<HidapiTransport> HidapiTransport::open_interface(const std::string& path,
+                                                                 std::unique_ptr<UsbHidInterface> usb,
+                                                                 const std::vector<uint8_t>& descriptor,
+                                                                 const HidOptions& options) {
   std::unique_ptr<HidapiTransport> t(new HidapiTransport());
   t->device_ = std::make_unique<Device>();
-
-  std::vector<uint8_t> descriptor;
-  if (!requested_path.empty()) {
-    t->path_ = requested_path;
-    t->device_->usb = UsbHidInterface::open(requested_path, /*detach_kernel_driver=*/true);
-    descriptor = t->device_->usb->read_report_descriptor();
-  } else {
-    // Probe only interfaces no kernel driver holds: reading another interface's
-    // descriptor would mean detaching (say) the keyboard's driver.
-    std::string skipped;
-    for (const HidDeviceInfo& info : list_hid_devices()) {
-      std::unique_ptr<UsbHidInterface> usb;
-      try {
-        usb = UsbHidInterface::open(info.path, /*detach_kernel_driver=*/false);
-        if (usb->kernel_driver_bound()) {
-          skipped += " " + info.path;
-          continue;
-        }
-        std::vector<uint8_t> bytes = usb->read_report_descriptor();
-        if (!has_aux_display_collection(parse(bytes.data(), bytes.size()))) continue;
-        t->path_ = info.path;
-        t->device_->usb = std::move(usb);
-        descriptor = std::move(bytes);
-        break;
-      } catch (const Error&) {
-        continue;  // not a usable display; keep looking
-      }
-    }
-    if (t->path_.empty()) {
-      throw Error(ErrorCode::kNotFound,
-                  "no HID Auxiliary Display found" +
-                      (skipped.empty() ? std::string()
-                                       : "; interfaces held by a kernel driver were not probed:" + skipped +
-                                             " (name one with --to hid:PATH to use it)") +
-                      "; run 'phosphor list devices'");
-    }
-  }
-
+  t->device_->usb = std::move(usb);
+  t->path_ = path;
   const std::string where = "HID device " + t->path_ + ": ";
   try {
     t->layout_ = find_aux_display_layout(parse(descriptor.data(), descriptor.size()));
@@ -163,6 +178,37 @@ std::unique_ptr<HidapiTransport> HidapiTransport::open(const std::string& reques
 }
 
 HidapiTransport::~HidapiTransport() = default;
+
+std::vector<HidDisplayListing> list_hid_displays() {
+  std::vector<HidDisplayListing> out;
+  for (const HidDeviceInfo& info : list_hid_devices()) {
+    HidDisplayListing l;
+    l.device = info;
+    try {
+      std::unique_ptr<UsbHidInterface> usb = UsbHidInterface::open(info.path, /*detach_kernel_driver=*/false);
+      if (usb->kernel_driver_bound()) {
+        l.note = "held by a kernel driver, not probed (--to hid:" + info.path + " detaches it)";
+      } else {
+        const std::vector<uint8_t> bytes = usb->read_report_descriptor();
+        if (!has_aux_display_collection(parse(bytes.data(), bytes.size()))) {
+          l.note = "not a bitmapped display (no HID Auxiliary Display collection)";
+        } else {
+          const auto t = HidapiTransport::open_interface(info.path, std::move(usb), bytes, {});
+          l.is_display = true;
+          l.width = t->display().width;
+          l.height = t->display().height;
+          l.bits_per_pixel = t->bits_per_pixel();
+          l.blit_capacity = t->blit_capacity();
+          l.brightness = t->has_brightness();
+        }
+      }
+    } catch (const Error& e) {
+      l.note = std::string("cannot be used: ") + e.what();
+    }
+    out.push_back(std::move(l));
+  }
+  return out;
+}
 
 void HidapiTransport::read_attributes() {
   const std::string where = "HID device " + path_ + ": ";

@@ -24,6 +24,8 @@
 
 namespace phosphor::hid {
 
+class UsbHidInterface;
+
 struct HidDeviceInfo {
   std::string path;  // hidapi path, the PATH of --to hid:PATH
   uint16_t vendor_id = 0;
@@ -34,6 +36,21 @@ struct HidDeviceInfo {
 
 // Every HID interface hidapi-libusb sees. Throws Error(kIo) when hidapi cannot start.
 std::vector<HidDeviceInfo> list_hid_devices();
+
+// A HID interface as `phosphor list devices` shows it: a bitmapped display with what it
+// reports, or why it is not one (or could not be asked).
+struct HidDisplayListing {
+  HidDeviceInfo device;
+  bool is_display = false;  // the fields below hold the device's attributes
+  int width = 0, height = 0, bits_per_pixel = 0;
+  size_t blit_capacity = 0;  // Blit Data bytes per report
+  bool brightness = false;
+  std::string note;  // when !is_display: "not a bitmapped display ...", the open error, ...
+};
+
+// Probes every HID interface without detaching kernel drivers (an interface a driver
+// holds is listed as such, not probed). Throws Error(kIo) when hidapi cannot start.
+std::vector<HidDisplayListing> list_hid_displays();
 
 struct HidOptions {
   // The display spec whose levels (and name) describe the device; its size must match
@@ -46,7 +63,9 @@ class HidapiTransport final : public Transport {
  public:
   // Opens the HID Auxiliary Display at hidapi `path`, or, with an empty path, the first
   // one among HID interfaces no kernel driver holds. Throws phosphor::Error naming the
-  // device and the problem (kNotFound, kAccess, kProtocol, kUnsupported, kLimit, ...).
+  // device and the problem (kNotFound, kAccess, kProtocol, kUnsupported, kLimit, ...):
+  // with no path, kNotFound lists the interfaces that were skipped and why, and kAccess
+  // (with the udev fix) when permission was what kept every display out of reach.
   static std::unique_ptr<HidapiTransport> open(const std::string& path, const HidOptions& options = {});
   ~HidapiTransport() override;
 
@@ -74,7 +93,13 @@ class HidapiTransport final : public Transport {
   const Stats& stats() const { return stats_; }
 
  private:
+  friend std::vector<HidDisplayListing> list_hid_displays();
   HidapiTransport() = default;
+  // The second half of open(): `usb` is the interface at `path`, `descriptor` its report
+  // descriptor; parses it, hands the interface to hidapi and reads the attributes.
+  static std::unique_ptr<HidapiTransport> open_interface(const std::string& path, std::unique_ptr<UsbHidInterface> usb,
+                                                         const std::vector<uint8_t>& descriptor,
+                                                         const HidOptions& options);
   void read_attributes();
   Status failure(const std::string& what, int result, size_t expected, double elapsed_ms);
 

@@ -30,3 +30,7 @@ if(TARGET phosphor::sim_window AND XVFB_RUN)
     XVFB_RUN="${XVFB_RUN}" PHOSPHOR_SOURCE="${PROJECT_SOURCE_DIR}")
   add_dependencies(view_test phosphor)
 endif()
+# phosphor push --to hid / list devices through the real hidapi-libusb on umockdev's bus.
+phosphor_umockdev_test(cli_push_hid_test SOURCES push_hid_test.cpp LIBS phosphor::io phosphor::sim phosphor::sim_hid)
+target_compile_definitions(cli_push_hid_test PRIVATE PHOSPHOR_BIN="$<TARGET_FILE:phosphor>")
+add_dependencies(cli_push_hid_test phosphor)

@@ -8,7 +8,7 @@ phosphor_target_defaults(phosphor_cli)
 # the executable (a static library would drop them). A new command is a new file here.
 file(GLOB PHOSPHOR_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
 add_executable(phosphor main.cpp command.cpp ${PHOSPHOR_COMMAND_SOURCES})
-target_link_libraries(phosphor PRIVATE phosphor::cli CLI11::CLI11)
+target_link_libraries(phosphor PRIVATE phosphor::cli phosphor::hid CLI11::CLI11)
 phosphor_target_defaults(phosphor)
 if(TARGET phosphor::sim_window)
   target_link_libraries(phosphor PRIVATE phosphor::sim_window)

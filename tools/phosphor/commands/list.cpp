@@ -21,7 +21,7 @@ PHOSPHOR_COMMAND(80, [](CLI::App& app, int& exit_code) {
     }
     exit_code = 0;
   });
-  list->add_subcommand("devices", "displays `phosphor push --to` can reach: USB (GUD), simulated, …")
+  list->add_subcommand("devices", "displays `phosphor push --to` can reach: USB (GUD), HID bitmapped, simulated")
       ->callback([&exit_code] {
         for (const PushScheme& scheme : push_schemes()) {
           if (!scheme.list) continue;

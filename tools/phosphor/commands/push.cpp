@@ -1,4 +1,4 @@
-// phosphor push (SCENE.json | IMAGE)... --to usb[:VID:PID] | sim:PRESET
+// phosphor push (SCENE.json | IMAGE)... --to usb[:VID:PID] | hid[:PATH] | sim:PRESET
 // Renders or loads each input, quantizes it for the target's display, and sends the frames
 // through a FramePump (one in flight, later ones coalesced) at --fps, with a progress line.
 // The usb and sim targets live here; other backends register their scheme in their own file.
@@ -278,7 +278,7 @@ PHOSPHOR_COMMAND(60, [](CLI::App& app, int& exit_code) {
   auto f = std::make_shared<PushFlags>();
   std::string targets;
   for (const PushScheme& s : push_schemes()) targets += "\n  " + s.usage;
-  auto* cmd = app.add_subcommand("push", "send frames to a display device (USB GUD, simulated, …)");
+  auto* cmd = app.add_subcommand("push", "send frames to a display device (USB GUD, HID bitmapped, simulated)");
   cmd->add_option("inputs", f->inputs, "scene .json files or images (PNG/PGM/PFM); several make a sequence")
       ->required();
   cmd->add_option("--to", f->to, "target:" + targets)->required();
