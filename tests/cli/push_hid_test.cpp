@@ -4,7 +4,6 @@
 // hold exactly the levels `--to sim:` produces for the same input.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +13,7 @@
 #include "io/image_io.h"
 #include "sim/bridge/umockdev_bridge.h"
 #include "sim/hid/hid_usb_display.h"
+#include "tests/cli/command_run.h"
 #include "tests/driver/hid/descriptors.h"
 
 namespace phosphor {
@@ -21,22 +21,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandRun {
-  int code;
-  std::string out;
-};
+using testing::CommandRun;
+using testing::run_command;
 
-CommandRun run(const std::string& command) {
-  FILE* p = popen((command + " 2>&1").c_str(), "r");
-  if (!p) return {-1, "popen failed"};
-  std::string out;
-  char buf[4096];
-  for (size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
-CommandRun phosphor(const std::string& args) { return run(std::string(PHOSPHOR_BIN) + " " + args); }
+CommandRun phosphor(const std::string& args) { return run_command(std::string(PHOSPHOR_BIN) + " " + args); }
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
@@ -214,7 +202,7 @@ TEST_F(PushHid, PermissionDeniedNamesTheUdevRule) {
   ::chmod((dir / "in.pgm").c_str(), 0644);
   ASSERT_EQ(::chmod((root / "dev/bus/usb/001/002").c_str(), 0600), 0);
   for (const std::string to : {"hid", "hid:1-2:1.0"}) {
-    const CommandRun r = run("setpriv --reuid=65534 --regid=65534 --clear-groups " + std::string(PHOSPHOR_BIN) +
+    const CommandRun r = run_command("setpriv --reuid=65534 --regid=65534 --clear-groups " + std::string(PHOSPHOR_BIN) +
                              " push " + (dir / "in.pgm").string() + " --to " + to);
     EXPECT_NE(r.code, 0) << to;
     EXPECT_TRUE(contains(r.out, "PHOSPHOR_ERROR_ACCESS")) << to << ": " << r.out;

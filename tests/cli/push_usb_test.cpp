@@ -10,6 +10,7 @@
 #include "driver/presets.h"
 #include "io/image_io.h"
 #include "sim/bridge/umockdev_bridge.h"
+#include "tests/cli/command_run.h"
 #include "sim/gud/gud_display.h"
 
 namespace phosphor {
@@ -17,21 +18,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandRun {
-  int code;
-  std::string out;
-};
+using testing::CommandRun;
 
-CommandRun phosphor(const std::string& args) {
-  const std::string cmd = std::string(PHOSPHOR_BIN) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return {-1, "popen failed"};
-  std::string out;
-  char buf[4096];
-  for (size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+CommandRun phosphor(const std::string& args) { return testing::run_command(std::string(PHOSPHOR_BIN) + " " + args); }
 
 class PushUsb : public ::testing::Test {
  protected:
