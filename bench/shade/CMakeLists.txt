@@ -24,3 +24,7 @@ add_executable(shade_scene_to_pfm scene_to_pfm.cpp)
 target_link_libraries(shade_scene_to_pfm PRIVATE phosphor::shade)
 target_include_directories(shade_scene_to_pfm PRIVATE ${PROJECT_SOURCE_DIR})
 phosphor_target_defaults(shade_scene_to_pfm)
+
+add_executable(shade_stage_times stage_times.cpp)
+target_link_libraries(shade_stage_times PRIVATE phosphor_bench_scenes)
+phosphor_target_defaults(shade_stage_times)

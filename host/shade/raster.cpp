@@ -1,11 +1,16 @@
 #include "host/shade/raster.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <condition_variable>
+#include <exception>
 #include <glm/ext/matrix_clip_space.hpp>
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/geometric.hpp>
+#include <mutex>
 #include <thread>
 
 namespace phosphor::shade {
@@ -37,12 +42,10 @@ glm::dmat4 view_projection(const Camera& camera, int width, int height) {
 
 float far_key(const Camera& camera) { return static_cast<float>(1.0 / camera.far_plane); }
 
-void parallel_for(int n, int threads, const std::function<void(int)>& fn) {
-  threads = std::max(1, std::min(threads, n));
-  if (threads == 1) {
-    for (int i = 0; i < n; ++i) fn(i);
-    return;
-  }
+namespace {
+
+// Runs fn over [0, n) on `threads` fresh threads (the calling one included).
+void spawn_for(int n, int threads, const std::function<void(int)>& fn) {
   std::atomic<int> next{0};
   auto worker = [&] {
     for (int i = next++; i < n; i = next++) fn(i);
@@ -51,6 +54,118 @@ void parallel_for(int n, int threads, const std::function<void(int)>& fn) {
   for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
   worker();
   for (auto& t : pool) t.join();
+}
+
+// Worker threads that stay alive between calls: a frame makes several parallel passes,
+// and starting threads for each costs more than small passes take.
+class WorkerPool {
+ public:
+  static WorkerPool& instance() {
+    static WorkerPool pool;
+    return pool;
+  }
+  ~WorkerPool() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    wake_.notify_all();
+    for (auto& t : workers_) t.join();
+  }
+
+  // False when the pool cannot take the job (busy with another caller, called from one of
+  // its own workers, or in a forked child that has no workers): run it another way.
+  bool run(int n, int threads, const std::function<void(int)>& fn) {
+    if (in_worker_ || getpid() != pid_) return false;
+    std::unique_lock<std::mutex> caller(busy_, std::try_to_lock);
+    if (!caller.owns_lock()) return false;
+    const int helpers = std::min(threads - 1, kMaxWorkers);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      while (static_cast<int>(workers_.size()) < helpers) {
+        const int id = static_cast<int>(workers_.size());
+        workers_.emplace_back([this, id] { work(id); });
+      }
+      fn_ = &fn;
+      n_ = n;
+      next_ = 0;
+      helpers_ = helpers;
+      finished_ = 0;
+      error_ = nullptr;
+      ++generation_;
+    }
+    wake_.notify_all();
+    std::exception_ptr error;
+    try {
+      drain();
+    } catch (...) {
+      error = std::current_exception();
+    }
+    std::unique_lock<std::mutex> lock(mutex_);
+    done_.wait(lock, [&] { return finished_ == helpers_; });
+    fn_ = nullptr;
+    if (!error) error = error_;
+    lock.unlock();
+    if (error) std::rethrow_exception(error);
+    return true;
+  }
+
+ private:
+  static constexpr int kMaxWorkers = 255;
+  WorkerPool() : pid_(getpid()) {}
+
+  void drain() {
+    for (int i = next_++; i < n_; i = next_++) (*fn_)(i);
+  }
+
+  void work(int id) {
+    in_worker_ = true;
+    uint64_t seen = 0;
+    std::unique_lock<std::mutex> lock(mutex_);
+    for (;;) {
+      wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
+      if (stop_) return;
+      seen = generation_;
+      if (id >= helpers_) continue;  // this job wants fewer threads
+      lock.unlock();
+      std::exception_ptr error;
+      try {
+        drain();
+      } catch (...) {
+        error = std::current_exception();
+      }
+      lock.lock();
+      if (error && !error_) error_ = error;
+      if (++finished_ == helpers_) done_.notify_one();
+    }
+  }
+
+  const pid_t pid_;
+  std::mutex busy_;   // one caller at a time
+  std::mutex mutex_;  // guards the job fields below
+  std::condition_variable wake_, done_;
+  std::vector<std::thread> workers_;
+  const std::function<void(int)>* fn_ = nullptr;
+  int n_ = 0;
+  std::atomic<int> next_{0};
+  int helpers_ = 0;
+  int finished_ = 0;
+  uint64_t generation_ = 0;
+  bool stop_ = false;
+  std::exception_ptr error_;
+  static thread_local bool in_worker_;
+};
+thread_local bool WorkerPool::in_worker_ = false;
+
+}  // namespace
+
+void parallel_for(int n, int threads, const std::function<void(int)>& fn) {
+  threads = std::max(1, std::min(threads, n));
+  if (threads == 1) {
+    for (int i = 0; i < n; ++i) fn(i);
+    return;
+  }
+  if (!WorkerPool::instance().run(n, threads, fn)) spawn_for(n, threads, fn);
 }
 
 namespace {
@@ -102,8 +217,8 @@ struct Screen {
 struct Context {
   const RasterJob& job;
   int width, height;
-  std::vector<glm::dvec4> clip;  // per geometry vertex
-  std::vector<Screen> screen;    // per geometry vertex (valid where w > 0)
+  std::vector<glm::dvec4>& clip;  // per geometry vertex
+  std::vector<Screen>& screen;    // per geometry vertex (valid where w > 0)
 };
 
 inline Screen to_screen(const Context& c, const glm::dvec4& clip, double b1, double b2) {
@@ -277,8 +392,8 @@ inline float interpolate_key(const Setup& s, float l1, float l2) {
   return s.key[0] + l1 * (s.key[1] - s.key[0]) + l2 * (s.key[2] - s.key[0]);
 }
 
-// Transforms every vertex and sets up the job's triangles, `threads` slices in order.
-std::vector<std::vector<Setup>> setup_all(Context& c) {
+// Transforms every vertex and sets up the job's triangles into `setups`, `threads` slices in order.
+void setup_all(Context& c, std::vector<std::vector<Setup>>& setups) {
   const Geometry& g = *c.job.geometry;
   const int threads = std::max(1, c.job.threads);
   c.clip.resize(g.positions.size());
@@ -294,27 +409,41 @@ std::vector<std::vector<Setup>> setup_all(Context& c) {
   });
   const std::vector<uint32_t>& tris = *c.job.triangles;
   const int slices = static_cast<int>(std::min<size_t>(threads, std::max<size_t>(1, tris.size() / 2048 + 1)));
-  std::vector<std::vector<Setup>> setups(slices);
+  setups.resize(slices);
   parallel_for(slices, threads, [&](int k) {
     const size_t lo = tris.size() * k / slices, hi = tris.size() * (k + 1) / slices;
+    setups[k].clear();
     setups[k].reserve(hi - lo);
     for (size_t i = lo; i < hi; ++i) setup_triangle(c, tris[i], setups[k]);
   });
-  return setups;
 }
 
 }  // namespace
 
+struct RasterScratch::Buffers {
+  std::vector<glm::dvec4> clip;
+  std::vector<Screen> screen;
+  std::vector<std::vector<Setup>> setups;                // per slice of the triangle list
+  std::vector<std::vector<std::vector<uint32_t>>> bins;  // per slice, per tile: setup indices
+};
+RasterScratch::RasterScratch() : buffers_(std::make_unique<Buffers>()) {}
+RasterScratch::~RasterScratch() = default;
+
 void rasterize(const RasterJob& job, VisibilityBuffer& out) {
-  Context c{job, out.width, out.height, {}, {}};
-  std::vector<std::vector<Setup>> setups = setup_all(c);
+  RasterScratch local;
+  RasterScratch::Buffers& b = (job.scratch ? *job.scratch : local).buffers();
+  Context c{job, out.width, out.height, b.clip, b.screen};
+  std::vector<std::vector<Setup>>& setups = b.setups;
+  setup_all(c, setups);
   const int tiles_x = (out.width + kTileSize - 1) / kTileSize;
   const int tiles_y = (out.height + kTileSize - 1) / kTileSize;
   const int tiles = tiles_x * tiles_y;
   // Bin: for every slice, the setups touching each tile, in order.
-  std::vector<std::vector<std::vector<uint32_t>>> bins(setups.size());
+  std::vector<std::vector<std::vector<uint32_t>>>& bins = b.bins;
+  bins.resize(setups.size());
   parallel_for(static_cast<int>(setups.size()), job.threads, [&](int k) {
     bins[k].resize(tiles);
+    for (auto& bin : bins[k]) bin.clear();
     for (uint32_t i = 0; i < setups[k].size(); ++i) {
       const Setup& s = setups[k][i];
       for (int ty = s.by0 / kTileSize; ty <= s.by1 / kTileSize; ++ty) {
@@ -353,10 +482,11 @@ void rasterize(const RasterJob& job, VisibilityBuffer& out) {
 
 void for_each_fragment(const RasterJob& job, int width, int height,
                        const std::function<void(const Fragment&)>& visit) {
-  RasterJob one = job;
-  Context c{one, width, height, {}, {}};
-  std::vector<std::vector<Setup>> setups = setup_all(c);
-  for (const auto& slice : setups) {
+  RasterScratch local;
+  RasterScratch::Buffers& b = (job.scratch ? *job.scratch : local).buffers();
+  Context c{job, width, height, b.clip, b.screen};
+  setup_all(c, b.setups);
+  for (const auto& slice : b.setups) {
     for (const Setup& s : slice) {
       raster_setup(s, 0, 0, width - 1, height - 1, [&](int x, int y, float l1, float l2) {
         const float key = interpolate_key(s, l1, l2);

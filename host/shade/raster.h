@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <functional>
 #include <glm/mat4x4.hpp>
+#include <memory>
 #include <vector>
 
 #include "host/shade/mesh.h"
@@ -25,6 +26,22 @@ inline constexpr uint32_t kNoTriangle = 0xffffffffu;
 inline constexpr int kTileSize = 64;
 
 enum class Projection { kPerspective, kOrthographic };
+
+// Working memory of rasterize() (transformed vertices, triangle setups, tile bins), kept
+// by a caller that draws many frames so each frame reuses it instead of page-faulting
+// megabytes of fresh buffers in.
+class RasterScratch {
+ public:
+  RasterScratch();
+  ~RasterScratch();
+  RasterScratch(const RasterScratch&) = delete;
+  RasterScratch& operator=(const RasterScratch&) = delete;
+  struct Buffers;
+  Buffers& buffers() { return *buffers_; }
+
+ private:
+  std::unique_ptr<Buffers> buffers_;
+};
 
 struct VisibilityBuffer {
   int width = 0;
@@ -46,6 +63,7 @@ struct RasterJob {
   float min_key = 0.0f;         // fragments with a smaller key (beyond the far plane) are dropped
   bool cull_back_faces = false;  // of closed objects (their back faces are never seen)
   int threads = 1;
+  RasterScratch* scratch = nullptr;  // optional: reused working memory
 };
 
 // Depth-tested rasterization of the job's triangles into `out` (already reset).

@@ -295,6 +295,7 @@ struct Renderer::Cache {
   std::vector<std::unique_ptr<ShadowPattern>> patterns;               // per light
   bool shadows_built = false;
   VisibilityBuffer visibility;  // kept between frames: no page faults for a new buffer each frame
+  RasterScratch raster_scratch;  // likewise the rasterizer's working memory
   Texture white = checker_texture("identity-white", 1, 1, 1.0f, 1.0f);
   Texture flat = checker_texture("identity-flat", 1, 1, 0.0f, 0.0f);
 };
@@ -435,6 +436,7 @@ Frame<float> Renderer::render(int width, int height, const RenderOptions& option
   job.min_key = far_key(scene_.camera);
   job.cull_back_faces = true;
   job.threads = threads;
+  job.scratch = &c.raster_scratch;
   {
     const auto t = Clock::now();
     vb.reset(width, height);
