@@ -1,6 +1,6 @@
 // The quality table: mean error figures of quantizer methods over a set of images, in
 // linear light, on a bilevel display and on four levels spaced evenly in sRGB codes.
-//   quality_table DIR [--levels 2|4] [--methods a,b,c] [--passes N]
+//   quality_table DIR [--levels 2|4] [--methods a,b,c] [--passes N] [--warmup R] [--per-image 1]
 // DIR holds the reference's eight test images (Debian's python3-skimage ships them in
 // .../skimage/data): camera, astronaut, moon, coins, brick, grass, coffee, chelsea.
 // Colour images become luminance in linear light (Rec. 709 weights).
@@ -22,11 +22,13 @@ using namespace phosphor;
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: quality_table IMAGE_DIR [--levels 2|4] [--methods a,b,c] [--passes N]\n");
+    std::fprintf(stderr, "usage: quality_table IMAGE_DIR [--levels 2|4] [--methods a,b,c] [--passes N] [--warmup R] [--per-image 1]\n");
     return 2;
   }
   const std::string dir = argv[1];
   int levels = 2, passes = 8;
+  bool per_image = false;
+  double warmup = quantize::DbsOptions{}.warmup_ratio;
   std::string list =
       "threshold,random,ordered2,bayer8,bluenoise,clustered8,cell2,cell4,cell4-random,fs,fs-serpentine,jjn,stucki,"
       "burkes,sierra3,sierra2,sierra-lite,atkinson,ostromoukhov,zhoufang,dbs";
@@ -35,6 +37,8 @@ int main(int argc, char** argv) {
     if (flag == "--levels") levels = std::atoi(argv[i + 1]);
     else if (flag == "--methods") list = argv[i + 1];
     else if (flag == "--passes") passes = std::atoi(argv[i + 1]);
+    else if (flag == "--warmup") warmup = std::atof(argv[i + 1]);
+    else if (flag == "--per-image") per_image = std::atoi(argv[i + 1]) != 0;
     else {
       std::fprintf(stderr, "unknown flag %s\n", flag.c_str());
       return 2;
@@ -55,15 +59,19 @@ int main(int argc, char** argv) {
     std::stringstream names(list);
     std::string name;
     while (std::getline(names, name, ',')) {
-      // "dbs-fs": DBS started from Floyd-Steinberg instead of blue noise (not a registry
-      // method: it inherits FS's fixed-point behaviour on levels closer than 2^-16).
-      quantize::Method fs_start{"dbs-fs", "", [passes](const Frame<float>& f, const LevelTable& l, const quantize::Options&) {
-                                  quantize::DbsOptions d;
-                                  d.start = quantize::DbsStart::kFloydSteinberg;
-                                  d.max_passes = passes;
-                                  return quantize::direct_binary_search(f, l, d);
-                                }};
-      const quantize::Method& m = name == "dbs-fs" ? fs_start : quantize::find_method(name);
+      // Not registry methods: "dbs-fs" starts DBS from Floyd-Steinberg instead of blue
+      // noise (it inherits FS's fixed-point behaviour on levels closer than 2^-16);
+      // "dbs-single" skips the coarse-to-fine warm-up stage. "dbs" itself runs the registry's
+      // DBS with --passes and --warmup (the warm-up ratio of S) applied.
+      quantize::DbsOptions dbs_options;
+      dbs_options.max_passes = passes;
+      if (name == "dbs-fs") dbs_options.start = quantize::DbsStart::kFloydSteinberg;
+      dbs_options.warmup_ratio = name == "dbs-single" ? 0 : warmup;
+      quantize::Method variant{name, "", [dbs_options](const Frame<float>& f, const LevelTable& l, const quantize::Options&) {
+                                 return quantize::direct_binary_search(f, l, dbs_options);
+                               }};
+      const bool is_variant = name == "dbs" || name == "dbs-fs" || name == "dbs-single";
+      const quantize::Method& m = is_variant ? variant : quantize::find_method(name);
       quantize::Options o;
       o.dbs_passes = passes;
       double hvs = 0, g = 0, bias = 0, ssim = 0, ms = 0;
@@ -73,6 +81,7 @@ int main(int argc, char** argv) {
         ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         const Frame<float> shown = metrics::displayed_intensity(out, table);
         const auto figures = metrics::all_figures(image, shown, table);
+        if (per_image) std::printf("  %s %.2f\n", name.c_str(), figures[0].value);
         hvs += figures[0].value;
         g += figures[1].value;
         bias += figures[2].value;

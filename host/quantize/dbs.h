@@ -6,6 +6,12 @@
 // condition. Each accepted change updates c_pe = c_pp * (y − x) locally. Passes repeat
 // until fewer than 0.05 % of pixels change, a pass limit, or a time budget.
 // Multilevel: toggles go to the adjacent levels; swaps exchange two pixels' levels.
+//
+// Coarse to fine: a search from a screen settles in a local minimum close to it (more
+// passes or wider swaps do not leave it). Searching first for a nearer viewer (S scaled
+// by `warmup_ratio`, a narrower PSF that weighs fine detail and edges more) and then for
+// the declared viewer reaches a lower minimum of the declared viewer's error: measured
+// on the reference images, +0.4 dB bilevel and +0.8 dB on four levels (docs/quantize.md).
 #pragma once
 
 #include <vector>
@@ -25,15 +31,20 @@ enum class DbsStart {
 struct DbsOptions {
   DbsStart start = DbsStart::kBlueNoise;
   metrics::ViewingCondition viewing;  // the eye model DBS optimises for (S = 3000)
-  int max_passes = 8;
-  double budget_ms = 0.0;            // stop after the pass that crosses it (0: none)
-  double stop_fraction = 0.0005;     // stop when fewer pixels than this change in a pass
+  // The warm-up stage searches for S·warmup_ratio first; 0 (or 1) skips it.
+  double warmup_ratio = 2.0 / 3.0;
+  int max_passes = 8;                // per stage
+  double budget_ms = 0.0;            // stop after the pass that crosses it (0: none), both stages together
+  double stop_fraction = 0.0005;     // a stage ends when fewer pixels than this change in a pass
 };
 
 struct DbsStats {
-  int passes = 0;
+  int passes = 0;                  // both stages
+  int warmup_passes = 0;           // of which in the warm-up stage
   std::vector<size_t> changes;     // accepted changes per pass
-  std::vector<double> error;       // E / N after each pass (index 0: the initial screen)
+  // E / N under the PSF the stage optimises: index 0 the start, then after each pass;
+  // the final stage's own start follows the warm-up passes (warmup_passes + 1 entries first).
+  std::vector<double> error;
 };
 
 LevelFrame direct_binary_search(const Frame<float>& linear, const LevelTable& levels, const DbsOptions& options,

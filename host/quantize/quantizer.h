@@ -17,7 +17,7 @@ namespace phosphor::quantize {
 struct Options {
   uint64_t seed = 1;  // for methods with random choices; output depends only on it
   int threads = 1;    // methods marked `threaded` give identical output for any count
-  int dbs_passes = 8;           // DBS: at most this many passes over the image
+  int dbs_passes = 8;           // DBS: at most this many passes per stage (warm-up, final)
   double dbs_budget_ms = 0.0;   // DBS: stop after the pass that crosses this time (0: none)
 };
 

@@ -33,15 +33,44 @@ TEST(Dbs, EachPassLowersThePerceivedErrorAndBeatsItsStartAndFloydSteinberg) {
     DbsStats stats;
     DbsOptions o;
     const LevelFrame out = direct_binary_search(image, t, o, &stats);
-    ASSERT_GE(stats.passes, 2);
-    ASSERT_EQ(stats.error.size(), static_cast<size_t>(stats.passes) + 1);
-    for (size_t i = 1; i < stats.error.size(); ++i) EXPECT_LT(stats.error[i], stats.error[i - 1]) << "pass " << i;
+    ASSERT_GE(stats.warmup_passes, 1);
+    ASSERT_GE(stats.passes - stats.warmup_passes, 1);
+    // Two stages, each with its own start entry, then one entry per pass.
+    ASSERT_EQ(stats.error.size(), static_cast<size_t>(stats.passes) + 2);
+    const size_t final_start = static_cast<size_t>(stats.warmup_passes) + 1;
+    for (size_t i = 1; i < stats.error.size(); ++i) {
+      if (i == final_start) continue;  // the final stage measures with another PSF
+      EXPECT_LT(stats.error[i], stats.error[i - 1]) << "entry " << i << ", levels " << t.levels();
+    }
     const double start = hvs(image, ordered_dither(image, t, blue_noise_64()), t);
     const double fs = hvs(image, error_diffusion(image, t, {}), t);
     const double dbs = hvs(image, out, t);
     EXPECT_GT(dbs, start + 2.0) << "levels " << t.levels();
     EXPECT_GT(dbs, fs) << "levels " << t.levels();
   }
+}
+
+TEST(Dbs, TheWarmUpStageReachesALowerErrorThanOneStage) {
+  const Frame<float> image = smooth_image(128, 128);
+  for (const LevelTable& t : {LevelTable::linear(2), LevelTable::from_table({0.0, 0.1, 0.4, 1.0})}) {
+    DbsOptions single;
+    single.warmup_ratio = 0;
+    DbsStats one;
+    const double plain = hvs(image, direct_binary_search(image, t, single, &one), t);
+    EXPECT_EQ(one.warmup_passes, 0);
+    const double staged = hvs(image, direct_binary_search(image, t, DbsOptions{}), t);
+    EXPECT_GT(staged, plain) << "levels " << t.levels();
+  }
+}
+
+TEST(Dbs, TheTimeBudgetStopsEachStageAfterOnePass) {
+  const Frame<float> image = smooth_image(48, 48);
+  DbsOptions o;
+  o.budget_ms = 1e-6;  // crossed by the first pass of each stage
+  DbsStats stats;
+  direct_binary_search(image, LevelTable::linear(2), o, &stats);
+  EXPECT_EQ(stats.warmup_passes, 1);
+  EXPECT_EQ(stats.passes, 2);
 }
 
 TEST(Dbs, FlatFieldKeepsItsMeanAndPassesAreAKnob) {
@@ -55,7 +84,8 @@ TEST(Dbs, FlatFieldKeepsItsMeanAndPassesAreAKnob) {
   DbsStats one;
   o.max_passes = 1;
   direct_binary_search(flat, t, o, &one);
-  EXPECT_EQ(one.passes, 1);
+  EXPECT_EQ(one.passes, 2);  // one per stage
+  EXPECT_EQ(one.warmup_passes, 1);
 }
 
 TEST(BlueNoise, VoidAndClusterIsAPermutationWithNoLowFrequencyClumps) {
