@@ -1,10 +1,12 @@
 // The quality table: mean error figures of quantizer methods over a set of images, in
 // linear light, on a bilevel display and on four levels spaced evenly in sRGB codes.
-//   quality_table DIR [--levels 2|4] [--methods a,b,c] [--passes N] [--warmup R] [--per-image 1]
+//   quality_table DIR [--levels 2|4] [--methods a,b,c] [--passes N] [--warmup R] [--per-image 1] [--rounding-bias N]
 // DIR holds the reference's eight test images (Debian's python3-skimage ships them in
 // .../skimage/data): camera, astronaut, moon, coins, brick, grass, coffee, chelsea.
 // Colour images become luminance in linear light (Rec. 709 weights).
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -14,20 +16,72 @@
 #include "driver/error.h"
 #include "host/metrics/error_metrics.h"
 #include "host/quantize/dbs.h"
+#include "host/quantize/level_map.h"
 #include "host/quantize/quantizer.h"
 #include "io/image_io.h"
 #include "io/srgb.h"
 
 using namespace phosphor;
 
+namespace {
+
+// The tone bias that showing only N²(L−1)+1 tones costs by itself, whatever the pattern:
+// each pixel's (or each N×N block's mean) intensity rounded to the nearest of N² steps
+// between its bracketing levels, in linear light. A 2×2 screen or cell gives a flat area
+// one of these tones, so the image's bias is this histogram-weighted rounding error.
+void print_rounding_bias(const std::vector<Frame<float>>& images, const LevelTable& table, int n) {
+  const quantize::LevelMap map(table);
+  const int steps = n * n;
+  auto rounded = [&](double v) {
+    int k;
+    float f;
+    map.bracket(static_cast<float>(v), k, f);
+    return map.intensity(k) + std::round(f * steps) / steps * (map.intensity(k + 1) - map.intensity(k));
+  };
+  double pixel_sum = 0, block_sum = 0;
+  std::printf("\nrounding to %d sub-steps per level interval (N = %d): tone bias\n| image | per pixel | per %dx%d block |\n|---|---|---|\n",
+              steps, n, n, n);
+  for (const Frame<float>& image : images) {
+    double pixel = 0, block = 0;
+    const int w = image.width(), h = image.height();
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        const double v = std::clamp(image.at(x, y), map.min_intensity(), map.max_intensity());
+        pixel += rounded(v) - v;
+      }
+    }
+    for (int y0 = 0; y0 < h; y0 += n) {
+      for (int x0 = 0; x0 < w; x0 += n) {
+        double sum = 0;
+        int count = 0;
+        for (int y = y0; y < std::min(y0 + n, h); ++y) {
+          for (int x = x0; x < std::min(x0 + n, w); ++x) {
+            sum += std::clamp(image.at(x, y), map.min_intensity(), map.max_intensity());
+            ++count;
+          }
+        }
+        block += (rounded(sum / count) - sum / count) * count;
+      }
+    }
+    const double size = static_cast<double>(w) * h;
+    std::printf("| %dx%d | %+.5f | %+.5f |\n", w, h, pixel / size, block / size);
+    pixel_sum += pixel / size;
+    block_sum += block / size;
+  }
+  std::printf("| mean | %+.5f | %+.5f |\n", pixel_sum / images.size(), block_sum / images.size());
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: quality_table IMAGE_DIR [--levels 2|4] [--methods a,b,c] [--passes N] [--warmup R] [--per-image 1]\n");
+    std::fprintf(stderr, "usage: quality_table IMAGE_DIR [--levels 2|4] [--methods a,b,c] [--passes N] [--warmup R] [--per-image 1] [--rounding-bias N]\n");
     return 2;
   }
   const std::string dir = argv[1];
   int levels = 2, passes = 8;
   bool per_image = false;
+  int rounding_n = 0;
   double warmup = quantize::DbsOptions{}.warmup_ratio;
   std::string list =
       "threshold,random,ordered2,bayer8,bluenoise,clustered8,cell2,cell4,cell4-random,fs,fs-serpentine,jjn,stucki,"
@@ -38,6 +92,7 @@ int main(int argc, char** argv) {
     else if (flag == "--methods") list = argv[i + 1];
     else if (flag == "--passes") passes = std::atoi(argv[i + 1]);
     else if (flag == "--warmup") warmup = std::atof(argv[i + 1]);
+    else if (flag == "--rounding-bias") rounding_n = std::atoi(argv[i + 1]);
     else if (flag == "--per-image") per_image = std::atoi(argv[i + 1]) != 0;
     else {
       std::fprintf(stderr, "unknown flag %s\n", flag.c_str());
@@ -92,6 +147,7 @@ int main(int argc, char** argv) {
                   ms / n);
       std::fflush(stdout);
     }
+    if (rounding_n > 0) print_rounding_bias(images, table, rounding_n);
   } catch (const Error& e) {
     std::fprintf(stderr, "quality_table: %s\n", e.what());
     return 1;

@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "driver/error.h"
+#include "driver/limits.h"
 #include "host/quantize/level_map.h"
 #include "host/quantize/random_dither.h"
 
@@ -52,16 +53,32 @@ int cell_value(float v, int n, const LevelTable& levels) {
 
 namespace {
 
-// Writes the cell of value q whose top-left device pixel is (x0, y0), cropped to `out`.
-void write_cell(LevelFrame& out, int x0, int y0, int n, int q, const std::vector<int>& rank) {
-  const int cells = n * n;
-  const int base = q / cells, raised = q % cells;
+// Writes the cell whose top-left device pixel is (x0, y0), cropped to `out`: every pixel
+// at level `base`, raised to base+1 where its rank is below `cutoff`.
+void write_cell(LevelFrame& out, int x0, int y0, int n, int base, int cutoff, const std::vector<int>& rank) {
   for (int dy = 0; dy < n && y0 + dy < out.height(); ++dy) {
     uint8_t* row = out.row(y0 + dy);
     for (int dx = 0; dx < n && x0 + dx < out.width(); ++dx) {
-      row[x0 + dx] = static_cast<uint8_t>(base + (rank[dx * n + dy] < raised ? 1 : 0));
+      row[x0 + dx] = static_cast<uint8_t>(base + (rank[dx * n + dy] < cutoff ? 1 : 0));
     }
   }
+}
+
+// The rank cutoff that raises round(f·c) of a cell's c visible pixels, in rank order: a
+// cell cropped by the frame's edge shows its block's mean as nearly as its c pixels can
+// (a whole cell: c = n², cutoff = round(f·n²), the cell value's remainder).
+int visible_cutoff(float f, int n, int visible_w, int visible_h, const std::vector<int>& rank,
+                   std::vector<int>& scratch) {
+  const int c = visible_w * visible_h;
+  const int raised = static_cast<int>(std::lround(f * c));
+  if (c == n * n) return raised;
+  if (raised == c) return n * n;
+  scratch.clear();
+  for (int dx = 0; dx < visible_w; ++dx) {
+    for (int dy = 0; dy < visible_h; ++dy) scratch.push_back(rank[dx * n + dy]);
+  }
+  std::nth_element(scratch.begin(), scratch.begin() + raised, scratch.end());
+  return scratch[raised];
 }
 
 // A random permutation of 0..n²-1 for cell (cx, cy), from the counter-based generator.
@@ -81,21 +98,30 @@ LevelFrame halftone_cells(const Frame<float>& linear, const LevelTable& levels, 
   const DitherMatrix order = cell_order(o.n, o.order == CellOrder::kRandom ? CellOrder::kDispersed : o.order);
   const int n = o.n;
   const LevelMap map(levels);
-  const int top = levels.levels() - 1;
-  const int cells = n * n;
-  auto value_of = [&](float v) {
-    int k;
-    float f;
-    map.bracket(v, k, f);
-    return std::min(k * cells + static_cast<int>(std::lround(f * cells)), top * cells);
-  };
-  std::vector<int> rank = order.values;
+  std::vector<int> rank = order.values, scratch;
   if (o.mode == CellMode::kExpand) {
+    if (static_cast<long>(linear.width()) * n > kMaxFrameWidth ||
+        static_cast<long>(linear.height()) * n > kMaxFrameHeight) {
+      const char* suffix = o.order == CellOrder::kClustered ? "-clustered" : o.order == CellOrder::kRandom ? "-random" : "";
+      const std::string name = "cell" + std::to_string(n) + suffix + "-expand";
+      throw Error(ErrorCode::kLimit,
+                  name + ": " + std::to_string(linear.width()) + "x" + std::to_string(linear.height()) +
+                      " scene pixels as whole " + std::to_string(n) + "x" + std::to_string(n) + " cells make " +
+                      std::to_string(static_cast<long>(linear.width()) * n) + "x" +
+                      std::to_string(static_cast<long>(linear.height()) * n) +
+                      " device pixels, past the frame limit " + std::to_string(kMaxFrameWidth) + "x" +
+                      std::to_string(kMaxFrameHeight) + "; use a display (or --size) at most " +
+                      std::to_string(kMaxFrameWidth / n * n) + "x" + std::to_string(kMaxFrameHeight / n * n) +
+                      " (whole cells), or the same-resolution method cell" + std::to_string(n) + suffix);
+    }
     LevelFrame out(linear.width() * n, linear.height() * n, 1);
     for (int y = 0; y < linear.height(); ++y) {
       for (int x = 0; x < linear.width(); ++x) {
         if (o.order == CellOrder::kRandom) random_rank(rank, n, o.seed, x, y);
-        write_cell(out, x * n, y * n, n, value_of(linear.at(x, y)), rank);
+        int k;
+        float f;
+        map.bracket(linear.at(x, y), k, f);
+        write_cell(out, x * n, y * n, n, k, visible_cutoff(f, n, n, n, rank, scratch), rank);
       }
     }
     return out;
@@ -104,16 +130,16 @@ LevelFrame halftone_cells(const Frame<float>& linear, const LevelTable& levels, 
   for (int y0 = 0; y0 < linear.height(); y0 += n) {
     for (int x0 = 0; x0 < linear.width(); x0 += n) {
       // The block's mean in linear light (cropped at the frame's edge).
+      const int vw = std::min(n, linear.width() - x0), vh = std::min(n, linear.height() - y0);
       double sum = 0;
-      int count = 0;
-      for (int y = y0; y < std::min(y0 + n, linear.height()); ++y) {
-        for (int x = x0; x < std::min(x0 + n, linear.width()); ++x) {
-          sum += std::clamp(linear.at(x, y), map.min_intensity(), map.max_intensity());
-          ++count;
-        }
+      for (int y = y0; y < y0 + vh; ++y) {
+        for (int x = x0; x < x0 + vw; ++x) sum += std::clamp(linear.at(x, y), map.min_intensity(), map.max_intensity());
       }
       if (o.order == CellOrder::kRandom) random_rank(rank, n, o.seed, x0 / n, y0 / n);
-      write_cell(out, x0, y0, n, value_of(static_cast<float>(sum / count)), rank);
+      int k;
+      float f;
+      map.bracket(static_cast<float>(sum / (vw * vh)), k, f);
+      write_cell(out, x0, y0, n, k, visible_cutoff(f, n, vw, vh, rank, scratch), rank);
     }
   }
   return out;

@@ -156,17 +156,21 @@ LevelFrame variable_diffusion(const Frame<float>& linear, const LevelTable& leve
       }
       dst[x] = static_cast<uint8_t>(level);
       const float e = u - map.intensity(level);
-      const VariableWeights& wt = weights[tone];
-      here[x + 1 + dir] += e * wt.right;
-      below[x + 1 - dir] += e * wt.down_left;
-      below[x + 1] += e * wt.down;
+      // A tap that would leave the image gives its share to the others in proportion, so
+      // the error stays next to where it arose and no edge pixel collects a pile of it.
+      VariableWeights wt = weights[tone];
+      const bool last_in_row = p == w - 1, first_in_row = p == 0, last_row = y == h - 1;
+      if (last_in_row) wt.right = 0;
+      if (first_in_row) wt.down_left = 0;
+      if (last_row) wt.down_left = wt.down = 0;
+      const float total = wt.right + wt.down_left + wt.down;
+      if (total > 0) {
+        const float scale = e / total;
+        here[x + 1 + dir] += scale * wt.right;
+        below[x + 1 - dir] += scale * wt.down_left;
+        below[x + 1] += scale * wt.down;
+      }
     }
-    // Fold what went past either edge back onto the edge pixels.
-    below[1] += below[0];
-    below[w] += below[w + 1];
-    below[0] = below[w + 1] = 0.0f;
-    // Same-row error past the row's end goes down to the last pixel's neighbour below.
-    below[dir > 0 ? w : 1] += here[dir > 0 ? w + 1 : 0];
     std::swap(here, below);
   }
   return out;

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <set>
+#include <string>
 
 #include "driver/error.h"
 
@@ -153,6 +156,54 @@ TEST(Cells, BlockModeShowsTheBlockMeanAndCropsAtTheEdge) {
   EXPECT_EQ(out.width(), 5);
   EXPECT_EQ(out.at(1, 0), 1);  // the seed's first pixel is top-right
   EXPECT_EQ(out.at(0, 0) + out.at(0, 1) + out.at(1, 1), 0);
+}
+
+TEST(Cells, ACellCroppedByTheEdgeRaisesTheNearestCountOfItsVisiblePixels) {
+  // 5x5 with n = 2 and 3: the last column and row of cells are cropped to 1 or 2 pixels.
+  const LevelTable bilevel = LevelTable::linear(2);
+  for (int n : {2, 3}) {
+    for (CellOrder order : {CellOrder::kDispersed, CellOrder::kClustered, CellOrder::kRandom}) {
+      for (int step = 0; step <= 16; ++step) {
+        const float v = step / 16.0f;
+        CellOptions o;
+        o.n = n;
+        o.order = order;
+        const LevelFrame out = halftone_cells(Frame<float>(5, 5, 1, v), bilevel, o);
+        for (int y0 = 0; y0 < 5; y0 += n) {
+          for (int x0 = 0; x0 < 5; x0 += n) {
+            int on = 0, count = 0;
+            for (int y = y0; y < std::min(y0 + n, 5); ++y) {
+              for (int x = x0; x < std::min(x0 + n, 5); ++x) {
+                on += out.at(x, y);
+                ++count;
+              }
+            }
+            EXPECT_EQ(on, std::lround(v * count)) << "n " << n << " v " << v << " cell " << x0 << "," << y0;
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST(Cells, ExpandingPastTheFrameLimitNamesTheMethodTheLimitAndTheFix) {
+  // A 16384-wide display takes a ceil(16384 / 3) = 5462-pixel scene: whole 3x3 cells
+  // would make 16386 device pixels.
+  CellOptions o;
+  o.n = 3;
+  o.mode = CellMode::kExpand;
+  try {
+    halftone_cells(Frame<float>(5462, 1, 1, 0.5f), LevelTable::linear(2), o);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::kLimit);
+    const std::string what = e.what();
+    EXPECT_NE(what.find("cell3-expand"), std::string::npos) << what;
+    EXPECT_NE(what.find("16386x3"), std::string::npos) << what;
+    EXPECT_NE(what.find("16384x16384"), std::string::npos) << what;
+    EXPECT_NE(what.find("at most 16383x16383"), std::string::npos) << what;
+    EXPECT_NE(what.find("method cell3"), std::string::npos) << what;
+  }
 }
 
 TEST(Cells, SizeOutsideTwoToEightIsAnError) {
