@@ -53,9 +53,19 @@ struct UsbHidInterface::Handles {
 
 std::string hidapi_path(int bus, const std::vector<uint8_t>& ports, int configuration, int interface_number) {
   if (ports.empty()) return {};
-  std::string path = std::to_string(bus) + "-" + std::to_string(ports[0]);
-  for (size_t i = 1; i < ports.size(); ++i) path += "." + std::to_string(ports[i]);
-  return path + ":" + std::to_string(configuration) + "." + std::to_string(interface_number);
+  // Appended piece by piece: `"." + std::to_string(n)` (operator+(const char*, string&&),
+  // i.e. an insert at 0) trips GCC 12's -Wrestrict false positive in libstdc++'s
+  // _M_replace at -O3 (GCC bug 105329), the one warning of a Release build.
+  std::string path = std::to_string(bus);
+  for (size_t i = 0; i < ports.size(); ++i) {
+    path += i == 0 ? '-' : '.';
+    path += std::to_string(ports[i]);
+  }
+  path += ':';
+  path += std::to_string(configuration);
+  path += '.';
+  path += std::to_string(interface_number);
+  return path;
 }
 
 std::unique_ptr<UsbHidInterface> UsbHidInterface::open(const std::string& path, bool detach_kernel_driver) {

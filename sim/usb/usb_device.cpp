@@ -94,6 +94,9 @@ DescriptorBuilder& DescriptorBuilder::add_interface(Interface interface) {
 Descriptors DescriptorBuilder::build() const {
   Descriptors d;
   const bool have_strings = strings_.size() == 3;
+  // The whole descriptor's room first: growing the vector by insert() trips GCC 12's
+  // -Wstringop-overread false positive inside libstdc++'s reallocation at -O3.
+  d.device.reserve(18);
   d.device = {18, kDescriptorDevice};
   put_le16(d.device, bcd_usb_);
   d.device.insert(d.device.end(), {0, 0, 0, ep0_max_packet_});
