@@ -3,7 +3,8 @@
 // and a small damage rectangle (a 32×16 cursor-sized change). Reported per push: wall time
 // (frames/s) and process CPU time (host + emulated kernel + device, all in this process).
 // The in-process bridge (no libusb, no umockdev) runs as the peer, so the ratio shows what
-// the USB path costs. Run: bench/usb/run.sh (needs umockdev's preload).
+// the USB path costs. The HID transport's lines are in hid_umockdev_bench.cpp.
+// Run: bench/usb/run.sh (needs umockdev's preload).
 #include <benchmark/benchmark.h>
 
 #include "driver/usb/gud_transport.h"
@@ -11,23 +12,15 @@
 #include "sim/bridge/in_process_link.h"
 #include "sim/bridge/umockdev_bridge.h"
 #include "sim/gud/gud_display.h"
-#include "tests/testing/gud_fixtures.h"
+#include "bench/usb/bench_frames.h"
 
 namespace phosphor {
 namespace {
 
 enum class Path { kUmockdev, kInProcess };
 
-DisplaySpec shape(int which) {
-  switch (which) {
-    case 0: return testing::oled_128x64();    // R1
-    case 1: return testing::paper_800x480();  // R1
-    default: return testing::crt_1024x768();  // R8
-  }
-}
-
 void run(benchmark::State& state, Path path, bool small_damage) {
-  const DisplaySpec spec = shape(static_cast<int>(state.range(0)));
+  const DisplaySpec spec = bench::shape(static_cast<int>(state.range(0)));
   sim::gud_sim::GudDisplayConfig c;
   c.spec = spec;
   auto device = std::make_shared<sim::gud_sim::GudUsbDevice>(c);
@@ -48,24 +41,15 @@ void run(benchmark::State& state, Path path, bool small_damage) {
     state.SkipWithError(s.to_string().c_str());
     return;
   }
-  LevelFrame a = testing::test_pattern(spec.width, spec.height, spec.level_count(), 1);
-  LevelFrame b = testing::test_pattern(spec.width, spec.height, spec.level_count(), 2);
-  const Rect full{0, 0, spec.width, spec.height};
-  const Rect cursor{spec.width / 2, spec.height / 2, 32, 16};
-  if (small_damage) {
-    // b differs from a only inside the cursor rectangle.
-    b = a;
-    for (int y = cursor.y; y < cursor.y + cursor.height; ++y)
-      for (int x = cursor.x; x < cursor.x + cursor.width; ++x) b.at(x, y) = static_cast<uint8_t>((a.at(x, y) + 1) % spec.level_count());
-  }
-  if (!t->push(a, full).ok()) {
+  const bench::FramePair frames = bench::frame_pair(spec, small_damage);
+  if (!t->push(frames.a, frames.full).ok()) {
     state.SkipWithError("first push failed");
     return;
   }
   bool flip = false;
   for (auto _ : state) {
     flip = !flip;
-    const Status s = t->push(flip ? b : a, small_damage ? cursor : full);
+    const Status s = t->push(flip ? frames.b : frames.a, frames.damage);
     if (!s.ok()) {
       state.SkipWithError(s.to_string().c_str());
       break;
