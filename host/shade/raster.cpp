@@ -176,6 +176,32 @@ constexpr int64_t kSub = 1 << kSubBits;
 // 2^29 for frames up to 16384 px, so edge products stay inside int64.
 constexpr double kGuard = 64.0;
 
+// Per-vertex outcodes, computed once per vertex so a triangle's accept/reject tests are
+// three loads and bit operations.
+enum : uint8_t {
+  kRightOut = 1,        // x > w
+  kLeftOut = 2,         // x < −w
+  kTopOut = 4,          // y > w
+  kBottomOut = 8,       // y < −w
+  kNearOut = 16,        // z + w < 0
+  kOutsideFrustum = kRightOut | kLeftOut | kTopOut | kBottomOut | kNearOut,
+  kOutsideGuard = 32,   // not (z + w ≥ 0, |x| ≤ kGuard·w, |y| ≤ kGuard·w): needs clipping
+  kNonFinite = 64,
+};
+
+uint8_t outcode(const glm::dvec4& p) {
+  uint8_t code = 0;
+  if (p.x > p.w) code |= kRightOut;
+  if (p.x < -p.w) code |= kLeftOut;
+  if (p.y > p.w) code |= kTopOut;
+  if (p.y < -p.w) code |= kBottomOut;
+  if (p.z + p.w < 0) code |= kNearOut;
+  const double gw = kGuard * p.w;
+  if (!(p.z + p.w >= 0 && std::abs(p.x) <= gw && std::abs(p.y) <= gw)) code |= kOutsideGuard;
+  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || !std::isfinite(p.w)) code |= kNonFinite;
+  return code;
+}
+
 struct ClipVertex {
   glm::dvec4 clip;
   double b1, b2;  // barycentrics in the original triangle
@@ -206,6 +232,7 @@ struct Setup {
   uint32_t triangle;
   bool clipped;
   bool swapped;  // vertices 1 and 2 exchanged to make the area positive
+  float inv_area;  // 1 / twice the screen area, in fixed-point units
   int bx0, by0, bx1, by1;  // pixel bounding box, inclusive, clamped to the frame
 };
 
@@ -219,6 +246,7 @@ struct Context {
   int width, height;
   std::vector<glm::dvec4>& clip;  // per geometry vertex
   std::vector<Screen>& screen;    // per geometry vertex (valid where w > 0)
+  std::vector<uint8_t>& code;     // per geometry vertex: outcode()
 };
 
 inline Screen to_screen(const Context& c, const glm::dvec4& clip, double b1, double b2) {
@@ -279,6 +307,8 @@ void emit(const Context& c, const Screen* sv, int n, uint32_t tri, bool clipped,
     if (s.bx0 > s.bx1 || s.by0 > s.by1) continue;
     s.triangle = tri;
     s.clipped = clipped || k > 1;
+    const double area_d = static_cast<double>((s.x[1] - s.x[0]) * (s.y[2] - s.y[0]) - (s.y[1] - s.y[0]) * (s.x[2] - s.x[0]));
+    s.inv_area = static_cast<float>(1.0 / area_d);
     out.push_back(s);
   }
 }
@@ -286,30 +316,12 @@ void emit(const Context& c, const Screen* sv, int n, uint32_t tri, bool clipped,
 void setup_triangle(const Context& c, uint32_t tri, std::vector<Setup>& out) {
   const Geometry& g = *c.job.geometry;
   const uint32_t* idx = &g.indices[3 * static_cast<size_t>(tri)];
-  ClipVertex a[12], b[12];
-  a[0] = {c.clip[idx[0]], 0.0, 0.0};
-  a[1] = {c.clip[idx[1]], 1.0, 0.0};
-  a[2] = {c.clip[idx[2]], 0.0, 1.0};
-  bool inside = true, outside_any = false;
-  for (int k = 0; k < 3; ++k) {
-    const glm::dvec4& p = a[k].clip;
-    const double gw = kGuard * p.w;
-    if (!(p.z + p.w >= 0 && std::abs(p.x) <= gw && std::abs(p.y) <= gw)) inside = false;
-  }
+  const uint8_t c0 = c.code[idx[0]], c1 = c.code[idx[1]], c2 = c.code[idx[2]];
   // Trivial reject: all three outside the same frustum side.
-  auto all_out = [&](auto f) { return f(a[0].clip) && f(a[1].clip) && f(a[2].clip); };
-  outside_any = all_out([](const glm::dvec4& p) { return p.x > p.w; }) ||
-                all_out([](const glm::dvec4& p) { return p.x < -p.w; }) ||
-                all_out([](const glm::dvec4& p) { return p.y > p.w; }) ||
-                all_out([](const glm::dvec4& p) { return p.y < -p.w; }) ||
-                all_out([](const glm::dvec4& p) { return p.z + p.w < 0; });
-  if (outside_any) return;
-  for (int k = 0; k < 3; ++k) {
-    const glm::dvec4& p = a[k].clip;
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || !std::isfinite(p.w)) return;
-  }
+  if ((c0 & c1 & c2) & kOutsideFrustum) return;
+  if ((c0 | c1 | c2) & kNonFinite) return;
   const bool cull = c.job.cull_back_faces && g.objects[g.triangle_object[tri]].closed;
-  if (inside) {
+  if (!((c0 | c1 | c2) & kOutsideGuard)) {
     Screen sv[3] = {c.screen[idx[0]], c.screen[idx[1]], c.screen[idx[2]]};
     sv[0].b1 = 0, sv[0].b2 = 0;
     sv[1].b1 = 1, sv[1].b2 = 0;
@@ -317,6 +329,10 @@ void setup_triangle(const Context& c, uint32_t tri, std::vector<Setup>& out) {
     emit(c, sv, 3, tri, false, cull, out);
     return;
   }
+  ClipVertex a[12], b[12];
+  a[0] = {c.clip[idx[0]], 0.0, 0.0};
+  a[1] = {c.clip[idx[1]], 1.0, 0.0};
+  a[2] = {c.clip[idx[2]], 0.0, 1.0};
   int n = 3;
   n = clip_plane(a, n, b, [](const glm::dvec4& p) { return p.z + p.w; });
   // Keep w > 0 strictly even when near ≈ 0 (orthographic views have w = 1).
@@ -351,8 +367,7 @@ inline void raster_setup(const Setup& s, int x0, int y0, int x1, int y1, Frag&& 
     bias[e] = top_left(ax, ay, bx, by) ? 0 : -1;
     e_row[e] += bias[e];
   }
-  const double area_d = static_cast<double>((s.x[1] - s.x[0]) * (s.y[2] - s.y[0]) - (s.y[1] - s.y[0]) * (s.x[2] - s.x[0]));
-  const float inv_area = static_cast<float>(1.0 / area_d);
+  const float inv_area = s.inv_area;
   for (int y = y0; y <= y1; ++y) {
     int64_t e0 = e_row[0], e1 = e_row[1], e2 = e_row[2];
     for (int x = x0; x <= x1; ++x) {
@@ -398,12 +413,14 @@ void setup_all(Context& c, std::vector<std::vector<Setup>>& setups) {
   const int threads = std::max(1, c.job.threads);
   c.clip.resize(g.positions.size());
   c.screen.resize(g.positions.size());
+  c.code.resize(g.positions.size());
   const int vchunks = static_cast<int>(std::min<size_t>(threads, std::max<size_t>(1, g.positions.size() / 4096 + 1)));
   parallel_for(vchunks, threads, [&](int k) {
     const size_t n = g.positions.size();
     const size_t lo = n * k / vchunks, hi = n * (k + 1) / vchunks;
     for (size_t i = lo; i < hi; ++i) {
       c.clip[i] = c.job.view_projection * glm::dvec4(g.positions[i], 1.0);
+      c.code[i] = outcode(c.clip[i]);
       if (c.clip[i].w > 0) c.screen[i] = to_screen(c, c.clip[i], 0.0, 0.0);
     }
   });
@@ -423,21 +440,27 @@ void setup_all(Context& c, std::vector<std::vector<Setup>>& setups) {
 struct RasterScratch::Buffers {
   std::vector<glm::dvec4> clip;
   std::vector<Screen> screen;
+  std::vector<uint8_t> code;
   std::vector<std::vector<Setup>> setups;                // per slice of the triangle list
   std::vector<std::vector<std::vector<uint32_t>>> bins;  // per slice, per tile: setup indices
 };
 RasterScratch::RasterScratch() : buffers_(std::make_unique<Buffers>()) {}
 RasterScratch::~RasterScratch() = default;
 
-void rasterize(const RasterJob& job, VisibilityBuffer& out) {
+namespace {
+
+// Sets up the job's triangles, bins them into tiles and calls
+// per_setup(tile, setup, x0, y0, x1, y1) for every setup touching each tile, in list
+// order; each tile is handled by one of the job's threads.
+template <typename PerSetup>
+void for_each_tile_setup(const RasterJob& job, int width, int height, PerSetup&& per_setup) {
   RasterScratch local;
   RasterScratch::Buffers& b = (job.scratch ? *job.scratch : local).buffers();
-  Context c{job, out.width, out.height, b.clip, b.screen};
+  Context c{job, width, height, b.clip, b.screen, b.code};
   std::vector<std::vector<Setup>>& setups = b.setups;
   setup_all(c, setups);
-  const int tiles_x = (out.width + kTileSize - 1) / kTileSize;
-  const int tiles_y = (out.height + kTileSize - 1) / kTileSize;
-  const int tiles = tiles_x * tiles_y;
+  const int tiles_x = (width + kTileSize - 1) / kTileSize;
+  const int tiles = tile_count(width, height);
   // Bin: for every slice, the setups touching each tile, in order.
   std::vector<std::vector<std::vector<uint32_t>>>& bins = b.bins;
   bins.resize(setups.size());
@@ -451,52 +474,55 @@ void rasterize(const RasterJob& job, VisibilityBuffer& out) {
       }
     }
   });
-  const float min_key = job.min_key;
   parallel_for(tiles, job.threads, [&](int t) {
     const int x0 = (t % tiles_x) * kTileSize, y0 = (t / tiles_x) * kTileSize;
-    const int x1 = std::min(out.width, x0 + kTileSize) - 1, y1 = std::min(out.height, y0 + kTileSize) - 1;
+    const int x1 = std::min(width, x0 + kTileSize) - 1, y1 = std::min(height, y0 + kTileSize) - 1;
     for (size_t k = 0; k < setups.size(); ++k) {
-      for (uint32_t i : bins[k][t]) {
-        const Setup& s = setups[k][i];
-        if (out.depth_only) {
-          raster_setup(s, x0, y0, x1, y1, [&](int x, int y, float l1, float l2) {
-            const float key = interpolate_key(s, l1, l2);
-            const size_t p = out.index(x, y);
-            if (key > out.depth[p] && key >= min_key) out.depth[p] = key;
-          });
-        } else {
-          raster_setup(s, x0, y0, x1, y1, [&](int x, int y, float l1, float l2) {
-            const float key = interpolate_key(s, l1, l2);
-            const size_t p = out.index(x, y);
-            if (key > out.depth[p] && key >= min_key) {
-              out.depth[p] = key;
-              out.triangle[p] = s.triangle;
-              original_barycentrics(s, l1, l2, key, out.b1[p], out.b2[p]);
-            }
-          });
+      for (uint32_t i : bins[k][t]) per_setup(t, setups[k][i], x0, y0, x1, y1);
+    }
+  });
+}
+
+}  // namespace
+
+int tile_count(int width, int height) {
+  return ((width + kTileSize - 1) / kTileSize) * ((height + kTileSize - 1) / kTileSize);
+}
+
+void rasterize(const RasterJob& job, VisibilityBuffer& out) {
+  const float min_key = job.min_key;
+  for_each_tile_setup(job, out.width, out.height, [&](int, const Setup& s, int x0, int y0, int x1, int y1) {
+    if (out.depth_only) {
+      raster_setup(s, x0, y0, x1, y1, [&](int x, int y, float l1, float l2) {
+        const float key = interpolate_key(s, l1, l2);
+        const size_t p = out.index(x, y);
+        if (key > out.depth[p] && key >= min_key) out.depth[p] = key;
+      });
+    } else {
+      raster_setup(s, x0, y0, x1, y1, [&](int x, int y, float l1, float l2) {
+        const float key = interpolate_key(s, l1, l2);
+        const size_t p = out.index(x, y);
+        if (key > out.depth[p] && key >= min_key) {
+          out.depth[p] = key;
+          out.triangle[p] = s.triangle;
+          original_barycentrics(s, l1, l2, key, out.b1[p], out.b2[p]);
         }
-      }
+      });
     }
   });
 }
 
 void for_each_fragment(const RasterJob& job, int width, int height,
                        const std::function<void(const Fragment&)>& visit) {
-  RasterScratch local;
-  RasterScratch::Buffers& b = (job.scratch ? *job.scratch : local).buffers();
-  Context c{job, width, height, b.clip, b.screen};
-  setup_all(c, b.setups);
-  for (const auto& slice : b.setups) {
-    for (const Setup& s : slice) {
-      raster_setup(s, 0, 0, width - 1, height - 1, [&](int x, int y, float l1, float l2) {
-        const float key = interpolate_key(s, l1, l2);
-        if (key < job.min_key) return;
-        Fragment f{x, y, key, s.triangle, 0, 0};
-        original_barycentrics(s, l1, l2, key, f.b1, f.b2);
-        visit(f);
-      });
-    }
-  }
+  for_each_tile_setup(job, width, height, [&](int tile, const Setup& s, int x0, int y0, int x1, int y1) {
+    raster_setup(s, x0, y0, x1, y1, [&](int x, int y, float l1, float l2) {
+      const float key = interpolate_key(s, l1, l2);
+      if (key < job.min_key) return;
+      Fragment f{x, y, key, s.triangle, 0, 0, tile};
+      original_barycentrics(s, l1, l2, key, f.b1, f.b2);
+      visit(f);
+    });
+  });
 }
 
 }  // namespace phosphor::shade

@@ -69,14 +69,17 @@ struct RasterJob {
 // Depth-tested rasterization of the job's triangles into `out` (already reset).
 void rasterize(const RasterJob& job, VisibilityBuffer& out);
 
-// Every fragment of the job's triangles, triangle by triangle in list order, with no
-// depth test (the caller tests): used for the depth-sorted transparent pass.
+// Every fragment of the job's triangles with no depth test (the caller tests): used for
+// the depth-sorted transparent pass. Tiles run on the job's threads; within a tile, and
+// so at every pixel, fragments come triangle by triangle in list order.
 struct Fragment {
   int x, y;
   float key;
   uint32_t triangle;
   float b1, b2;
+  int tile;  // in [0, tile_count(width, height)): one thread at a time visits a tile
 };
+int tile_count(int width, int height);
 void for_each_fragment(const RasterJob& job, int width, int height,
                        const std::function<void(const Fragment&)>& visit);
 

@@ -227,17 +227,22 @@ struct BlendJob {
   glm::dvec3 right, up;
 };
 
-// The depth-sorted transparent pass: I = r·I_t + (1 − r)·I_b, back to front.
+// The depth-sorted transparent pass: I = r·I_t + (1 − r)·I_b, back to front. Tiles run
+// in parallel; at each pixel the fragments still blend in sorted order.
 template <uint32_t F>
 size_t blend_transparent(const BlendJob& job, size_t& fragments) {
   Frame<float>& out = *job.out;
-  const Frame<float> behind = out;  // opaque image: what a shifted (refracted) path sees
-  size_t replaced = 0;
+  bool shifts = false;
+  for (const PreparedMaterial& m : job.scene->materials) shifts = shifts || m.refraction_shift != 0.0;
+  Frame<float> behind;  // opaque image: what a shifted (refracted) path sees
+  if (shifts) behind = out;
+  const int tiles = tile_count(out.width(), out.height());
+  std::vector<size_t> replaced(tiles, 0), blended(tiles, 0);
   const Geometry& g = *job.scene->geometry;
   for_each_fragment(*job.raster, out.width(), out.height(), [&](const Fragment& f) {
     const size_t i = job.vb->index(f.x, f.y);
     if (!(f.key > job.vb->depth[i])) return;  // hidden by an opaque surface
-    ++fragments;
+    ++blended[f.tile];
     glm::dvec3 n;
     const auto it = Kernel<F>::shade(*job.scene, f.triangle, f.b1, f.b2, &n);
     const PreparedMaterial& m = job.scene->materials[g.objects[g.triangle_object[f.triangle]].material];
@@ -254,10 +259,15 @@ size_t blend_transparent(const BlendJob& job, size_t& fragments) {
       if constexpr (std::is_same_v<std::decay_t<decltype(it)>, Rgb>) t = out.channels() == 3 ? it[c] : luminance(it);
       else t = it;
       const double b = source->at(bx, by, c);
-      out.at(f.x, f.y, c) = store(m.r * t + (1.0 - m.r) * b, replaced);
+      out.at(f.x, f.y, c) = store(m.r * t + (1.0 - m.r) * b, replaced[f.tile]);
     }
   });
-  return replaced;
+  size_t total = 0;
+  for (int t = 0; t < tiles; ++t) {
+    total += replaced[t];
+    fragments += blended[t];
+  }
+  return total;
 }
 
 using ShadeFn = size_t (*)(const ShadeJob&);
@@ -476,7 +486,6 @@ Frame<float> Renderer::render(int width, int height, const RenderOptions& option
     RasterJob tj = job;
     tj.triangles = &sorted;
     tj.cull_back_faces = false;  // both walls of a glass solid transmit
-    tj.threads = 1;
     const glm::dvec3 forward = glm::normalize(scene_.camera.target - scene_.camera.eye);
     const glm::dvec3 right = glm::normalize(glm::cross(forward, scene_.camera.up));
     const glm::dvec3 up = glm::cross(right, forward);
