@@ -32,6 +32,24 @@ std::string to_string(MemoryOrder order) {
   return "unknown";
 }
 
+const std::vector<std::string>& screen_theme_names() {
+  static const std::vector<std::string> names{"white", "green", "amber", "lcd", "epaper"};
+  return names;
+}
+
+std::string screen_theme_list() {
+  std::string list;
+  for (const auto& n : screen_theme_names()) list += (list.empty() ? "" : ", ") + n;
+  return list;
+}
+
+bool is_screen_theme(const std::string& name) {
+  for (const auto& n : screen_theme_names()) {
+    if (n == name) return true;
+  }
+  return false;
+}
+
 namespace {
 [[noreturn]] void bad(const std::string& where, const std::string& what) {
   throw Error(ErrorCode::kInvalidInput, where + ": " + what);
@@ -120,6 +138,9 @@ void validate(const DisplaySpec& spec) {
     bad(where, "framebuffer of " + std::to_string(framebuffer_size(spec)) +
                    " bytes is past the limit of " + std::to_string(kMaxFramebufferBytes) +
                    "; use a smaller size or fewer bits per pixel");
+  }
+  if (!is_screen_theme(spec.theme)) {
+    bad(where, "unknown screen theme '" + spec.theme + "'; known themes: " + screen_theme_list());
   }
   if (!(spec.peak_luminance > 0.0) || !std::isfinite(spec.peak_luminance)) {
     bad(where, "peak_luminance must be > 0 cd/m²");

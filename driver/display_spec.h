@@ -74,6 +74,12 @@ struct DisplaySpec {
   int level_count() const { return levels.levels(); }
 };
 
+// The screen themes a display may name (sim/screen.cpp holds their colours), and the
+// same names as one comma-separated list for messages.
+const std::vector<std::string>& screen_theme_names();
+std::string screen_theme_list();
+bool is_screen_theme(const std::string& name);
+
 // Checks every field and throws Error(kInvalidInput) naming the field and the fix.
 void validate(const DisplaySpec& spec);
 

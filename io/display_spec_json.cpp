@@ -2,12 +2,12 @@
 
 #include <filesystem>
 #include <fstream>
-#include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "driver/error.h"
 #include "driver/presets.h"
+#include "io/json_reader.h"
 
 namespace phosphor {
 
@@ -16,62 +16,10 @@ using nlohmann::json;
 
 constexpr size_t kMaxSpecBytes = 1 << 20;
 
-struct Reader {
-  std::string source;
-
-  [[noreturn]] void bad(const std::string& path, const std::string& what) const {
-    throw Error(ErrorCode::kInvalidInput, source + ": " + path + ": " + what);
-  }
-
-  void check_keys(const json& j, const std::string& path, std::initializer_list<const char*> keys) const {
-    if (!j.is_object()) bad(path, std::string("expected an object, got ") + j.type_name());
-    for (auto it = j.begin(); it != j.end(); ++it) {
-      bool known = false;
-      for (const char* k : keys) known = known || it.key() == k;
-      if (!known) {
-        std::string list;
-        for (const char* k : keys) list += (list.empty() ? "" : ", ") + std::string(k);
-        bad(path + "." + it.key(), "unknown key; known keys here: " + list);
-      }
-    }
-  }
-
-  double number(const json& j, const std::string& path) const {
-    if (!j.is_number()) bad(path, std::string("expected a number, got ") + j.type_name());
-    return j.get<double>();
-  }
-  int integer(const json& j, const std::string& path, long lo, long hi) const {
-    if (!j.is_number_integer()) bad(path, std::string("expected an integer, got ") + j.type_name());
-    const long v = j.get<long>();
-    if (v < lo || v > hi) {
-      bad(path, std::to_string(v) + " is outside " + std::to_string(lo) + ".." + std::to_string(hi));
-    }
-    return static_cast<int>(v);
-  }
-  std::string string(const json& j, const std::string& path) const {
-    if (!j.is_string()) bad(path, std::string("expected a string, got ") + j.type_name());
-    return j.get<std::string>();
-  }
-  template <typename Enum>
-  Enum choice(const json& j, const std::string& path,
-              std::initializer_list<std::pair<const char*, Enum>> options) const {
-    const std::string s = string(j, path);
-    std::string list;
-    for (const auto& [name, value] : options) {
-      if (s == name) return value;
-      list += (list.empty() ? "" : ", ") + std::string(name);
-    }
-    bad(path, "'" + s + "' is not one of " + list);
-  }
-  void opt(const json& j, const char* key, const std::string& path, double& out) const {
-    if (j.contains(key)) out = number(j[key], path + "." + key);
-  }
-};
-
-LevelTable read_levels(const Reader& r, const json& j, const LevelTable* base) {
+LevelTable read_levels(const JsonReader& r, const json& j, const LevelTable* base) {
   const std::string path = "$.levels";
   r.check_keys(j, path, {"count", "spacing", "min_intensity", "table"});
-  try {
+  return r.at(path, [&] {
     if (j.contains("table")) {
       const json& t = j["table"];
       if (!t.is_array()) r.bad(path + ".table", "expected an array of intensities in [0, 1]");
@@ -96,41 +44,21 @@ LevelTable read_levels(const Reader& r, const json& j, const LevelTable* base) {
     r.opt(j, "min_intensity", path, min_intensity);
     return spacing == LevelSpacing::kLogarithmic ? LevelTable::logarithmic(count, min_intensity)
                                                  : LevelTable::linear(count, min_intensity);
-  } catch (const Error& e) {
-    const std::string m = e.what();
-    if (m.rfind(r.source, 0) == 0) throw;
-    r.bad(path, m);
-  }
+  });
 }
 
 }  // namespace
 
 DisplaySpec parse_display_spec(const std::string& text, const std::string& source) {
-  Reader r{source};
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw Error(ErrorCode::kInvalidInput, source + ": not valid JSON (" + std::string(e.what()) + ")");
-  } catch (const json::exception& e) {
-    // Not a syntax error but still unusable: a number past the double range (1e999) is
-    // out_of_range.406 (found by fuzz/display_spec_fuzzer).
-    throw Error(ErrorCode::kInvalidInput, source + ": cannot read the JSON: " + e.what() +
-                                              "; numbers must fit a double (|x| < 1.8e308)");
-  }
+  const JsonReader r(source);
+  const json j = r.parse(text);
 
   r.check_keys(j, "$", {"name", "description", "base", "width", "height", "levels", "storage",
                         "intensity", "grid", "layout", "peak_luminance", "theme", "physics"});
   DisplaySpec d;
   const bool has_base = j.contains("base");
   if (has_base) {
-    try {
-      d = find_display_preset(r.string(j["base"], "$.base"));
-    } catch (const Error& e) {
-      const std::string m = e.what();
-      if (m.rfind(source, 0) == 0) throw;
-      r.bad("$.base", m);
-    }
+    d = r.at("$.base", [&] { return find_display_preset(r.string(j["base"], "$.base")); });
   }
   if (j.contains("name")) d.name = r.string(j["name"], "$.name");
   else if (!has_base) d.name = std::filesystem::path(source).stem().string();
@@ -186,7 +114,13 @@ DisplaySpec parse_display_spec(const std::string& text, const std::string& sourc
     d.layout.bits_per_pixel = bits <= 1 ? 1 : bits <= 2 ? 2 : bits <= 4 ? 4 : bits <= 8 ? 8 : bits <= 16 ? 16 : 32;
   }
   r.opt(j, "peak_luminance", "$", d.peak_luminance);
-  if (j.contains("theme")) d.theme = r.string(j["theme"], "$.theme");
+  if (j.contains("theme")) {
+    d.theme = r.string(j["theme"], "$.theme");
+    if (!is_screen_theme(d.theme)) {
+      r.bad("$.theme", "unknown screen theme '" + d.theme + "'; known themes: " + screen_theme_list(),
+            "use one of those names");
+    }
+  }
   if (j.contains("physics")) {
     const json& p = j["physics"];
     r.check_keys(p, "$.physics", {"spot_sigma", "persistence_ms", "refresh_hz", "ghosting"});

@@ -2,6 +2,7 @@
 
 #include <array>
 
+#include "driver/display_spec.h"
 #include "driver/error.h"
 #include "io/srgb.h"
 #include "sim/spot_profile.h"
@@ -30,7 +31,7 @@ const Theme& find_theme(const std::string& name) {
     if (name == t.name) return t;
   }
   throw Error(ErrorCode::kInvalidInput,
-              "unknown screen theme '" + name + "'; known themes: " + screen_themes());
+              "unknown screen theme '" + name + "'; known themes: " + screen_theme_list());
 }
 
 // The theme's colour at relative luminance l, mixed in linear light, encoded as sRGB.
@@ -38,8 +39,6 @@ inline void shade(const Theme& t, double l, uint8_t* rgb) {
   for (int c = 0; c < 3; ++c) rgb[c] = linear_to_srgb8(t.dark[c] + l * (t.lit[c] - t.dark[c]));
 }
 }  // namespace
-
-const char* screen_themes() { return "white, green, amber, lcd, epaper"; }
 
 void check_theme(const std::string& theme) { find_theme(theme); }
 

@@ -17,9 +17,8 @@ struct ScreenOptions {
   double spot_sigma = 0.0;
 };
 
-// Known theme names for errors and `--help`.
-const char* screen_themes();
-// Throws Error(kInvalidInput) for an unknown theme name, listing the known ones.
+// Throws Error(kInvalidInput) for an unknown theme name, listing the known ones
+// (driver/display_spec.h: screen_theme_names()).
 void check_theme(const std::string& theme);
 
 // Relative luminance (linear, 0..1) → 8-bit sRGB RGB picture.

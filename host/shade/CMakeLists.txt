@@ -14,7 +14,7 @@ add_library(phosphor_shade
 )
 add_library(phosphor::shade ALIAS phosphor_shade)
 target_link_libraries(phosphor_shade
-  PUBLIC phosphor::driver glm::glm
+  PUBLIC phosphor::driver glm::glm PRIVATE phosphor::io
   PRIVATE nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader Threads::Threads)
 # Identical results between the specialised kernels and the all-features path need the
 # same rounding in both: no fused multiply-add contraction, no fast-math reassociation.

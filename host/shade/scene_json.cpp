@@ -8,39 +8,17 @@
 #include "driver/error.h"
 #include "host/shade/scene_validate.h"
 #include "host/shade/texture.h"
+#include "io/json_reader.h"
 
 namespace phosphor::shade {
 
 namespace {
 using nlohmann::json;
 
-struct Reader {
-  std::string source;
-
-  [[noreturn]] void bad(const std::string& path, const std::string& what) const {
-    throw Error(ErrorCode::kInvalidInput, source + ": " + path + ": " + what);
-  }
-
-  double number(const json& j, const std::string& path) const {
-    if (!j.is_number()) bad(path, "expected a number, got " + std::string(j.type_name()));
-    const double v = j.get<double>();
-    if (!std::isfinite(v)) bad(path, "must be a finite number");
-    return v;
-  }
-  int integer(const json& j, const std::string& path) const {
-    if (!j.is_number_integer()) bad(path, "expected a whole number, got " + std::string(j.type_name()));
-    const auto v = j.get<long long>();
-    if (v < -2147483647LL || v > 2147483647LL) bad(path, "is out of range");
-    return static_cast<int>(v);
-  }
-  std::string string(const json& j, const std::string& path) const {
-    if (!j.is_string()) bad(path, "expected a string, got " + std::string(j.type_name()));
-    return j.get<std::string>();
-  }
-  bool boolean(const json& j, const std::string& path) const {
-    if (!j.is_boolean()) bad(path, "expected true or false");
-    return j.get<bool>();
-  }
+// The scene's own value shapes (vectors, colours, textures, ...) on top of the shared reader.
+struct Reader : JsonReader {
+  using JsonReader::JsonReader;
+  using JsonReader::opt;
 
   glm::dvec3 vec3(const json& j, const std::string& path) const {
     if (!j.is_array() || j.size() != 3) bad(path, "expected an array of 3 numbers, e.g. [0, 1, 0]");
@@ -58,25 +36,6 @@ struct Reader {
     return vec3(j, path);
   }
 
-  void check_keys(const json& j, const std::string& path, std::initializer_list<const char*> keys) const {
-    if (!j.is_object()) bad(path, "expected an object");
-    for (auto it = j.begin(); it != j.end(); ++it) {
-      bool known = false;
-      for (const char* k : keys) known = known || it.key() == k;
-      if (!known) {
-        std::string list;
-        for (const char* k : keys) list += (list.empty() ? "" : ", ") + std::string(k);
-        bad(path + "." + it.key(), "unknown key; known keys here: " + list);
-      }
-    }
-  }
-
-  void opt(const json& j, const char* key, const std::string& path, double& out) const {
-    if (j.contains(key)) out = number(j[key], path + "." + key);
-  }
-  void opt(const json& j, const char* key, const std::string& path, int& out) const {
-    if (j.contains(key)) out = integer(j[key], path + "." + key);
-  }
   void opt(const json& j, const char* key, const std::string& path, glm::dvec3& out) const {
     if (j.contains(key)) out = vec3(j[key], path + "." + key);
   }
@@ -111,12 +70,7 @@ struct Reader {
   }
 
   const json& array(const json& j, const char* key, const std::string& path, size_t limit = kMaxSceneObjects) const {
-    const json& a = j[key];
-    if (!a.is_array()) bad(path + "." + key, "expected an array");
-    if (a.size() > limit) {
-      bad(path + "." + key, "holds " + std::to_string(a.size()) + " entries; the limit is " + std::to_string(limit));
-    }
-    return a;
+    return JsonReader::array(j, key, path, limit);
   }
 
   Mapping mapping(const json& j, const std::string& p) const {
@@ -304,17 +258,8 @@ struct Reader {
 }  // namespace
 
 Scene parse_scene(const std::string& text, const std::string& source) {
-  Reader r{source};
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw Error(ErrorCode::kInvalidInput,
-                source + ": not valid JSON at byte " + std::to_string(e.byte) + ": " + e.what());
-  } catch (const json::exception& e) {  // e.g. a number too large for a double (1e400)
-    throw Error(ErrorCode::kInvalidInput, source + ": cannot read the JSON: " + e.what() +
-                                              "; numbers must fit a double (|x| < 1.8e308)");
-  }
+  Reader r(source);
+  const json root = r.parse(text);
   r.check_keys(root, "$", {"camera", "ambient", "textures", "materials", "lights", "spheres", "planes", "boxes", "meshes"});
   Scene s;
   s.lights.clear();

@@ -86,6 +86,10 @@ TEST(DisplaySpecJson, BadSpecsNameTheFileAndThePath) {
       {R"({"base": "bilevel-640x480", "layout": {"pitch_bytes": 10}})", "pitch 10 bytes is shorter"},
       {R"({"base": "bilevel-640x480", "width": 100000})", "$.width: 100000 is outside"},
       {R"({"base": "bilevel-640x480", "physics": {"ghosting": 1.5}})", "physics.ghosting"},
+      {R"({"base": "bilevel-640x480", "theme": "purple"})",
+       "$.theme: unknown screen theme 'purple'; known themes: white, green, amber, lcd, epaper; fix: "},
+      {R"({"width": 8, "height": 8, "levels": {"table": [0, "half", 1]}})",
+       "$.levels.table[1]: expected a number, got string; fix: "},
   };
   for (const Case& c : cases) {
     const std::string m = error_of(c.text);

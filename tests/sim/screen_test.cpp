@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "driver/display_spec.h"
 #include "driver/error.h"
 
 namespace phosphor::sim {
@@ -58,6 +59,12 @@ TEST(Screen, SpotSigmaDrawsGaussianSpots) {
 
 TEST(Screen, UnknownThemeIsAnError) {
   EXPECT_THROW(render_screen(Frame<float>(1, 1, 1), {1, 0, "purple"}), Error);
+}
+
+TEST(Screen, EveryThemeADisplaySpecMayNameIsDrawn) {
+  for (const std::string& theme : screen_theme_names()) {
+    EXPECT_NO_THROW(check_theme(theme)) << theme;
+  }
 }
 
 }  // namespace
