@@ -33,7 +33,7 @@ std::string to_string(MemoryOrder order) {
 }
 
 const std::vector<std::string>& screen_theme_names() {
-  static const std::vector<std::string> names{"white", "green", "amber", "lcd", "epaper"};
+  static const std::vector<std::string> names{"white", "green", "amber", "lcd", "epaper", "colour"};
   return names;
 }
 
@@ -53,6 +53,59 @@ bool is_screen_theme(const std::string& name) {
 namespace {
 [[noreturn]] void bad(const std::string& where, const std::string& what) {
   throw Error(ErrorCode::kInvalidInput, where + ": " + what);
+}
+}  // namespace
+
+const LevelTable& finest_component_levels(const std::vector<ColourComponent>& components) {
+  size_t best = 0;
+  for (size_t c = 1; c < components.size(); ++c) {
+    if (components[c].levels.levels() > components[best].levels.levels()) best = c;
+  }
+  return components.at(best).levels;
+}
+
+namespace {
+// A colour display: three components r, g, b with disjoint bit fields that hold their
+// levels, inside one row-major pixel value of level numbers.
+void validate_components(const DisplaySpec& spec, const std::string& where) {
+  static const char* const kNames[3] = {"r", "g", "b"};
+  if (spec.components.size() != 3) {
+    bad(where, "has " + std::to_string(spec.components.size()) +
+                   " colour components; a colour display has three: r, g, b");
+  }
+  uint64_t used = 0;
+  for (size_t c = 0; c < spec.components.size(); ++c) {
+    const ColourComponent& k = spec.components[c];
+    const std::string here = "components[" + std::to_string(c) + "]";
+    if (k.name != kNames[c]) bad(where, here + " is named '" + k.name + "'; name the components r, g, b in this order");
+    if (k.levels.levels() < kMinLevels) bad(where, here + " has no level table; give 2 to 256 levels");
+    if (k.bits < 1 || k.bits > 8) bad(where, here + ".bits " + std::to_string(k.bits) + " is outside 1..8");
+    if ((1 << k.bits) < k.levels.levels()) {
+      bad(where, here + ": " + std::to_string(k.levels.levels()) + " levels do not fit in " +
+                     std::to_string(k.bits) + " bits; raise " + here + ".bits");
+    }
+    if (k.shift < 0 || k.shift + k.bits > spec.layout.bits_per_pixel) {
+      bad(where, here + ": bits " + std::to_string(k.shift) + ".." + std::to_string(k.shift + k.bits - 1) +
+                     " lie outside the " + std::to_string(spec.layout.bits_per_pixel) +
+                     "-bit pixel; lower " + here + ".shift or raise bits_per_pixel");
+    }
+    const uint64_t field = ((uint64_t{1} << k.bits) - 1) << k.shift;
+    if (used & field) bad(where, here + " overlaps the bits of an earlier component; move its shift");
+    used |= field;
+  }
+  if (spec.storage != StorageMode::kLevelNumber) {
+    bad(where, "a colour display stores each component's level number k; set storage to \"level\"");
+  }
+  if (spec.layout.order != MemoryOrder::kRowMajor) {
+    bad(where, "a colour display needs a row-major layout, not " + to_string(spec.layout.order));
+  }
+  if (spec.layout.bits_per_pixel < 4) {
+    bad(where, "a colour pixel of three components needs at least 4 bits per pixel");
+  }
+  if (!(spec.levels == finest_component_levels(spec.components))) {
+    bad(where, "levels must repeat the component with the most levels (finest_component_levels)");
+  }
+  if (spec.theme != "colour") bad(where, "a colour display shows its own colours; set theme to \"colour\"");
 }
 }  // namespace
 
@@ -77,8 +130,16 @@ void validate(const DisplaySpec& spec) {
                "most 255 lines; height is " + std::to_string(spec.height));
   }
 
+  if (spec.is_colour()) {
+    validate_components(spec, where);
+  } else if (spec.theme == "colour") {
+    bad(where, "theme \"colour\" is for colour displays (with components); choose one of " +
+                   screen_theme_list());
+  }
+
   switch (spec.storage) {
     case StorageMode::kLevelNumber:
+      if (spec.is_colour()) break;  // each component's field was checked above
       if (bpp < 32 && spec.level_count() > (1 << bpp)) {
         bad(where, std::to_string(spec.level_count()) + " levels do not fit in " +
                        std::to_string(bpp) + " bits per pixel; raise bits_per_pixel");
@@ -178,7 +239,16 @@ std::vector<std::string> describe_parameters(const DisplaySpec& d) {
   } else {
     levels += format(", I_0 = %.4g", d.levels[0]);
   }
-  lines.push_back(levels);
+  if (!d.is_colour()) lines.push_back(levels);  // a colour display lists each component's
+  if (d.is_colour()) {
+    std::string colour = "colour:";
+    for (const ColourComponent& c : d.components) {
+      colour += " " + c.name + " " + std::to_string(c.levels.levels()) + " " + to_string(c.levels.spacing()) +
+                " levels in bits " + std::to_string(c.shift + c.bits - 1) + ".." + std::to_string(c.shift) + ";";
+    }
+    colour.pop_back();
+    lines.push_back(colour);
+  }
   std::string storage = "storage: " + to_string(d.storage);
   switch (d.storage) {
     case StorageMode::kLevelNumber: storage += " (index into the level table)"; break;

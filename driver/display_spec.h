@@ -57,6 +57,23 @@ struct DisplayPhysics {
   bool operator==(const DisplayPhysics&) const = default;
 };
 
+// One colour of a colour display ("one component per colour", as the seed says): its own
+// levels, and the bit field of the pixel value that holds its level number k. The pixel's
+// stored value is the sum over components of k_c << shift; the layout then places that
+// value like any other (row-major, bits_per_pixel wide, bit_order as byte order).
+struct ColourComponent {
+  std::string name;   // "r", "g", "b"
+  LevelTable levels;  // I_k of this colour relative to its own peak, linear light
+  int bits = 0;       // width of the field; 2^bits >= levels.levels()
+  int shift = 0;      // position of the field's lowest bit in the pixel value
+
+  bool operator==(const ColourComponent&) const = default;
+};
+
+// Linear-light weights of r, g, b in the luminance of a colour display whose primaries
+// are sRGB's (ITU-R BT.709): Y = 0.2126 R + 0.7152 G + 0.0722 B.
+inline constexpr double kRec709Luminance[3] = {0.2126, 0.7152, 0.0722};
+
 struct DisplaySpec {
   std::string name;
   std::string description;
@@ -70,9 +87,22 @@ struct DisplaySpec {
   IntensityStorage intensity;     // used when storage == kIntensity
   GridVoltage grid;               // used when storage == kGridVoltage
   DisplayPhysics physics;
+  // Empty: a monochrome display, its levels in `levels`. Otherwise a colour display with
+  // the components r, g, b in this order; `levels` then repeats the component with the
+  // most levels, for code that asks only how many levels there are at most.
+  std::vector<ColourComponent> components;
 
   int level_count() const { return levels.levels(); }
+  bool is_colour() const { return !components.empty(); }
+  // Level-frame channels: 1, or one per component.
+  int channels() const { return is_colour() ? static_cast<int>(components.size()) : 1; }
+  // The levels of channel c (the display's own for a monochrome display).
+  const LevelTable& channel_levels(int c) const { return is_colour() ? components[c].levels : levels; }
 };
+
+// The table a colour display's `levels` repeats: the component with the most levels
+// (the first of equals).
+const LevelTable& finest_component_levels(const std::vector<ColourComponent>& components);
 
 // The screen themes a display may name (sim/screen.cpp holds their colours), and the
 // same names as one comma-separated list for messages.

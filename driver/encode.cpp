@@ -103,9 +103,70 @@ void write_plane(const DisplaySpec& spec, const CodeIndex& index, const LevelFra
   }
 }
 
+// A colour display: each pixel's components' level numbers, packed into their bit fields.
+void write_colour(const DisplaySpec& spec, const LevelFrame& levels, uint8_t* out) {
+  const int channels = spec.channels();
+  if (levels.channels() != channels) {
+    throw Error(ErrorCode::kInvalidInput, "level frame has " + std::to_string(levels.channels()) +
+                                              " channel(s) but colour display '" + spec.name + "' needs " +
+                                              std::to_string(channels) + " (r, g, b)");
+  }
+  for (int y = 0; y < spec.height; ++y) {
+    const uint8_t* src = levels.row(y);
+    for (int x = 0; x < spec.width; ++x) {
+      uint32_t v = 0;
+      for (int c = 0; c < channels; ++c) {
+        const ColourComponent& k = spec.components[c];
+        const int level = src[x * channels + c];
+        if (level >= k.levels.levels()) {
+          throw Error(ErrorCode::kInvalidInput,
+                      "level frame pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") holds " +
+                          k.name + " level " + std::to_string(level) + " but display '" + spec.name + "' has " +
+                          k.name + " levels 0.." + std::to_string(k.levels.levels() - 1));
+        }
+        v |= static_cast<uint32_t>(level) << k.shift;
+      }
+      put(spec, out, locate_pixel(spec, x, y), v);
+    }
+  }
+}
+
+LevelFrame read_colour(const DisplaySpec& spec, const std::vector<uint8_t>& framebuffer) {
+  const int channels = spec.channels();
+  LevelFrame levels(spec.width, spec.height, channels);
+  for (int y = 0; y < spec.height; ++y) {
+    uint8_t* dst = levels.row(y);
+    for (int x = 0; x < spec.width; ++x) {
+      const uint32_t v = get(spec, framebuffer.data(), locate_pixel(spec, x, y));
+      for (int c = 0; c < channels; ++c) {
+        const ColourComponent& k = spec.components[c];
+        const uint32_t level = (v >> k.shift) & ((1u << k.bits) - 1u);
+        if (level >= static_cast<uint32_t>(k.levels.levels())) {
+          throw Error(ErrorCode::kInvalidInput,
+                      "pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") of display '" + spec.name +
+                          "' stores " + k.name + " code " + std::to_string(level) + ", past its " +
+                          std::to_string(k.levels.levels()) + " levels");
+        }
+        dst[x * channels + c] = static_cast<uint8_t>(level);
+      }
+    }
+  }
+  return levels;
+}
+
 std::vector<uint8_t> encode_impl(const DisplaySpec& spec, const LevelFrame& current,
                                  const LevelFrame* previous) {
   check_size(spec, current.width(), current.height(), "level frame");
+  if (spec.is_colour()) {
+    std::vector<uint8_t> out(framebuffer_size(spec), 0);
+    write_colour(spec, current, out.data());
+    return out;
+  }
+  if (current.channels() != 1) {
+    throw Error(ErrorCode::kInvalidInput, "level frame has " + std::to_string(current.channels()) +
+                                              " channels but display '" + spec.name +
+                                              "' is monochrome; quantize to one channel");
+  }
   const CodeIndex index(spec);
   std::vector<uint8_t> out(framebuffer_size(spec), 0);
   write_plane(spec, index, current, Plane::kCurrent, out.data());
@@ -174,6 +235,7 @@ uint32_t read_stored(const DisplaySpec& spec, const std::vector<uint8_t>& frameb
 LevelFrame decode_plane(const DisplaySpec& spec, const std::vector<uint8_t>& framebuffer,
                         Plane plane) {
   check_framebuffer(spec, framebuffer);
+  if (spec.is_colour()) return read_colour(spec, framebuffer);
   if (spec.layout.order != MemoryOrder::kTwoPlane) plane = Plane::kCurrent;
   const CodeIndex index(spec);
   LevelFrame levels(spec.width, spec.height, 1);

@@ -20,6 +20,8 @@ uint32_t stored_value(const DisplaySpec& spec, int level);
 int level_of_stored(const DisplaySpec& spec, uint32_t value);
 
 // Packs a LevelFrame of the display's size into framebuffer bytes; padding bytes are 0.
+// A colour display takes one channel per component (r, g, b: each its own level number)
+// and packs them into each pixel's bit fields; `decode` gives the same channels back.
 // A two-plane display gets `levels` as its current image and, as its previous image,
 // the panel after a clear: every pixel at the brightest level (white paper).
 std::vector<uint8_t> encode(const DisplaySpec& spec, const LevelFrame& levels);

@@ -5,6 +5,7 @@
 
 #include "driver/error.h"
 #include "driver/limits.h"
+#include "io/srgb.h"  // header-only: the one sRGB curve
 
 namespace phosphor {
 
@@ -12,6 +13,7 @@ std::string to_string(LevelSpacing spacing) {
   switch (spacing) {
     case LevelSpacing::kLinear: return "linear";
     case LevelSpacing::kLogarithmic: return "logarithmic";
+    case LevelSpacing::kSrgb: return "srgb";
     case LevelSpacing::kTable: return "table";
   }
   return "unknown";
@@ -58,6 +60,15 @@ LevelTable LevelTable::logarithmic(int levels, double min_intensity) {
   table[0] = min_intensity;
   table[n] = 1.0;
   return LevelTable(std::move(table), LevelSpacing::kLogarithmic);
+}
+
+LevelTable LevelTable::srgb(int levels) {
+  check_level_count(levels);
+  std::vector<double> table(levels);
+  const int n = levels - 1;
+  for (int k = 0; k <= n; ++k) table[k] = srgb_to_linear(static_cast<double>(k) / n);
+  table[n] = 1.0;
+  return LevelTable(std::move(table), LevelSpacing::kSrgb);
 }
 
 LevelTable LevelTable::from_table(std::vector<double> intensities) {

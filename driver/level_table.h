@@ -8,7 +8,7 @@
 
 namespace phosphor {
 
-enum class LevelSpacing { kLinear, kLogarithmic, kTable };
+enum class LevelSpacing { kLinear, kLogarithmic, kSrgb, kTable };
 
 std::string to_string(LevelSpacing spacing);
 
@@ -20,6 +20,9 @@ class LevelTable {
   static LevelTable linear(int levels, double min_intensity = 0.0);
   // The seed's logarithmic spacing: I_k = I_0·r^k with r = (1/I_0)^(1/n), so I_n = 1.
   static LevelTable logarithmic(int levels, double min_intensity);
+  // A panel fed sRGB-encoded codes: I_k = sRGB⁻¹(k/n), the IEC 61966-2-1 curve (most
+  // colour LCD/OLED panels accept their codes this way).
+  static LevelTable srgb(int levels);
   // A user table; must be strictly increasing within [0, 1].
   static LevelTable from_table(std::vector<double> intensities);
 

@@ -20,6 +20,21 @@ DisplaySpec make(const char* name, const char* description, int w, int h, LevelT
   return d;
 }
 
+// A colour panel fed sRGB-coded level numbers, one field per component in a
+// little-endian pixel of `bpp` bits: {bits, shift} of r, g, b.
+DisplaySpec make_colour(const char* name, const char* description, int w, int h, int bpp,
+                        const int (&fields)[3][2]) {
+  static const char* const kNames[3] = {"r", "g", "b"};
+  DisplaySpec d = make(name, description, w, h, LevelTable{}, StorageMode::kLevelNumber,
+                       {bpp, BitOrder::kLsbFirst, MemoryOrder::kRowMajor, 0}, "colour");
+  for (int c = 0; c < 3; ++c) {
+    d.components.push_back({kNames[c], LevelTable::srgb(1 << fields[c][0]), fields[c][0], fields[c][1]});
+  }
+  d.levels = finest_component_levels(d.components);
+  d.peak_luminance = 300.0;
+  return d;
+}
+
 std::vector<DisplaySpec> make_presets() {
   std::vector<DisplaySpec> presets;
 
@@ -86,6 +101,18 @@ std::vector<DisplaySpec> make_presets() {
     d.physics.persistence_ms = 5.0;
     presets.push_back(d);
   }
+
+  // Colour TFT: RGB565 (r 15..11, g 10..5, b 4..0), 16-bit little-endian words, the wire
+  // format of ILI9341/ST7789 SPI panels and of GUD's RGB565.
+  presets.push_back(make_colour("rgb565-320x240",
+                                "colour TFT panel, RGB565: 32/64/32 sRGB-coded levels, 16-bit "
+                                "little-endian pixels (ILI9341-style)",
+                                320, 240, 16, {{5, 11}, {6, 5}, {5, 0}}));
+  // Colour panel with 256 sRGB-coded levels a component, XRGB8888 little-endian (b, g, r, x).
+  presets.push_back(make_colour("xrgb8888-800x480",
+                                "colour panel, XRGB8888: 256 sRGB-coded levels per colour, 32-bit "
+                                "little-endian pixels (bytes b, g, r, unused)",
+                                800, 480, 32, {{8, 16}, {8, 8}, {8, 0}}));
 
   for (const auto& p : presets) validate(p);
   return presets;

@@ -83,6 +83,11 @@ uint32_t stored_code(const DisplaySpec& spec, int level) {
 }
 
 int stored_bits(const DisplaySpec& spec) {
+  if (spec.is_colour()) {
+    int bits = 0;
+    for (const ColourComponent& c : spec.components) bits = std::max(bits, c.shift + c.bits);
+    return bits;
+  }
   switch (spec.storage) {
     case StorageMode::kLevelNumber: {
       int bits = 1;

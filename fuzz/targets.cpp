@@ -106,9 +106,11 @@ bool display_spec_input(const uint8_t* data, size_t size) {
   }
   // Small displays: every level through encode/decode must come back unchanged.
   if (static_cast<long>(spec.width) * spec.height > 65536) return true;
-  LevelFrame levels(spec.width, spec.height, 1);
+  const int channels = spec.channels();  // r, g, b of a colour display, each its own levels
+  LevelFrame levels(spec.width, spec.height, channels);
   for (size_t i = 0; i < levels.samples().size(); ++i) {
-    levels.samples()[i] = static_cast<uint8_t>((i * 7 + i / spec.width) % spec.level_count());
+    const int count = spec.channel_levels(static_cast<int>(i % channels)).levels();
+    levels.samples()[i] = static_cast<uint8_t>((i * 7 + i / spec.width) % count);
   }
   return decode(spec, encode(spec, levels)) == levels;
 }

@@ -16,8 +16,7 @@ using nlohmann::json;
 
 constexpr size_t kMaxSpecBytes = 1 << 20;
 
-LevelTable read_levels(const JsonReader& r, const json& j, const LevelTable* base) {
-  const std::string path = "$.levels";
+LevelTable read_levels(const JsonReader& r, const json& j, const std::string& path, const LevelTable* base) {
   r.check_keys(j, path, {"count", "spacing", "min_intensity", "table"});
   return r.at(path, [&] {
     if (j.contains("table")) {
@@ -38,13 +37,47 @@ LevelTable read_levels(const JsonReader& r, const json& j, const LevelTable* bas
     LevelSpacing spacing = base && base->spacing() != LevelSpacing::kTable ? base->spacing() : LevelSpacing::kLinear;
     if (j.contains("spacing")) {
       spacing = r.choice<LevelSpacing>(j["spacing"], path + ".spacing",
-                                       {{"linear", LevelSpacing::kLinear}, {"logarithmic", LevelSpacing::kLogarithmic}});
+                                       {{"linear", LevelSpacing::kLinear},
+                                        {"logarithmic", LevelSpacing::kLogarithmic},
+                                        {"srgb", LevelSpacing::kSrgb}});
+    }
+    if (spacing == LevelSpacing::kSrgb) {
+      if (j.contains("min_intensity")) {
+        r.bad(path + ".min_intensity", "sRGB-coded levels start at 0", "remove min_intensity or use \"linear\"");
+      }
+      return LevelTable::srgb(count);
     }
     double min_intensity = base ? base->min_intensity() : (spacing == LevelSpacing::kLogarithmic ? 0.01 : 0.0);
     r.opt(j, "min_intensity", path, min_intensity);
     return spacing == LevelSpacing::kLogarithmic ? LevelTable::logarithmic(count, min_intensity)
                                                  : LevelTable::linear(count, min_intensity);
   });
+}
+
+// A colour display's components: [{"name": "r", "levels": {...}, "bits": 5, "shift": 11}, ...].
+std::vector<ColourComponent> read_components(const JsonReader& r, const json& j) {
+  const json& a = r.array(j, "components", "$", 3);
+  std::vector<ColourComponent> components;
+  for (size_t i = 0; i < a.size(); ++i) {
+    const std::string p = "$.components[" + std::to_string(i) + "]";
+    r.check_keys(a[i], p, {"name", "levels", "bits", "shift"});
+    for (const char* key : {"name", "levels", "bits", "shift"}) {
+      if (!a[i].contains(key)) {
+        r.bad(p + "." + key, "missing", "give every component its name, levels, bits and shift");
+      }
+    }
+    ColourComponent c;
+    c.name = r.string(a[i]["name"], p + ".name");
+    c.levels = read_levels(r, a[i]["levels"], p + ".levels", nullptr);
+    c.bits = r.integer(a[i]["bits"], p + ".bits", 1, 8);
+    c.shift = r.integer(a[i]["shift"], p + ".shift", 0, 31);
+    components.push_back(std::move(c));
+  }
+  if (components.size() != 3) {
+    r.bad("$.components", "holds " + std::to_string(components.size()) + " components",
+          "give three: r, g, b");
+  }
+  return components;
 }
 
 }  // namespace
@@ -54,7 +87,8 @@ DisplaySpec parse_display_spec(const std::string& text, const std::string& sourc
   const json j = r.parse(text);
 
   r.check_keys(j, "$", {"name", "description", "base", "width", "height", "levels", "storage",
-                        "intensity", "grid", "layout", "peak_luminance", "theme", "physics"});
+                        "intensity", "grid", "layout", "peak_luminance", "theme", "physics",
+                        "components"});
   DisplaySpec d;
   const bool has_base = j.contains("base");
   if (has_base) {
@@ -66,8 +100,23 @@ DisplaySpec parse_display_spec(const std::string& text, const std::string& sourc
   if (j.contains("width")) d.width = r.integer(j["width"], "$.width", 1, 16384);
   if (j.contains("height")) d.height = r.integer(j["height"], "$.height", 1, 16384);
   if (!d.width || !d.height) r.bad(!d.width ? "$.width" : "$.height", "missing: give the size in pixels (or a \"base\" preset)");
-  if (j.contains("levels")) d.levels = read_levels(r, j["levels"], has_base ? &d.levels : nullptr);
-  else if (!has_base) r.bad("$.levels", "missing: e.g. {\"count\": 4, \"spacing\": \"linear\"}");
+  if (j.contains("components")) {
+    if (j.contains("levels")) {
+      r.bad("$.levels", "a colour display has levels per component",
+            "move them into $.components[i].levels and remove $.levels");
+    }
+    d.components = read_components(r, j);
+    d.levels = finest_component_levels(d.components);
+    if (!j.contains("theme")) d.theme = "colour";
+  } else if (j.contains("levels")) {
+    if (d.is_colour()) {
+      r.bad("$.levels", "base '" + d.name + "' is a colour display with levels per component",
+            "give \"components\" instead");
+    }
+    d.levels = read_levels(r, j["levels"], "$.levels", has_base ? &d.levels : nullptr);
+  } else if (!has_base) {
+    r.bad("$.levels", "missing: e.g. {\"count\": 4, \"spacing\": \"linear\"}");
+  }
   if (j.contains("storage")) {
     d.storage = r.choice<StorageMode>(j["storage"], "$.storage",
                                       {{"level", StorageMode::kLevelNumber},
@@ -153,18 +202,27 @@ DisplaySpec load_display_spec(const std::string& path) {
   return parse_display_spec(text.str(), path);
 }
 
+namespace {
+json levels_to_json(const LevelTable& t) {
+  if (t.spacing() == LevelSpacing::kTable) return {{"table", t.intensities()}};
+  if (t.spacing() == LevelSpacing::kSrgb) return {{"count", t.levels()}, {"spacing", "srgb"}};
+  return {{"count", t.levels()}, {"spacing", to_string(t.spacing())}, {"min_intensity", t.min_intensity()}};
+}
+}  // namespace
+
 json display_spec_to_json(const DisplaySpec& d) {
   json j;
   j["name"] = d.name;
   j["description"] = d.description;
   j["width"] = d.width;
   j["height"] = d.height;
-  if (d.levels.spacing() == LevelSpacing::kTable) {
-    j["levels"] = {{"table", d.levels.intensities()}};
+  if (d.is_colour()) {
+    for (const ColourComponent& c : d.components) {
+      j["components"].push_back(
+          {{"name", c.name}, {"levels", levels_to_json(c.levels)}, {"bits", c.bits}, {"shift", c.shift}});
+    }
   } else {
-    j["levels"] = {{"count", d.level_count()},
-                   {"spacing", to_string(d.levels.spacing())},
-                   {"min_intensity", d.levels.min_intensity()}};
+    j["levels"] = levels_to_json(d.levels);
   }
   j["storage"] = to_string(d.storage);
   j["intensity"] = {{"format", to_string(d.intensity.format)}, {"bits", d.intensity.bits}};

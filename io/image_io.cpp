@@ -170,8 +170,10 @@ Frame<float> read_pfm(const std::string& path) {
 
 // ---- netpbm ---------------------------------------------------------------------------
 
-void write_pgm(const std::string& path, const Frame<uint16_t>& frame, int maxval) {
-  if (frame.channels() != 1) fail(ErrorCode::kInvalidInput, path, "PGM holds one channel");
+void write_pnm(const std::string& path, const Frame<uint16_t>& frame, int maxval) {
+  if (frame.channels() != 1 && frame.channels() != 3) {
+    fail(ErrorCode::kInvalidInput, path, "netpbm holds one (PGM) or three (PPM) channels");
+  }
   if (maxval < 1 || maxval > 65535) fail(ErrorCode::kInvalidInput, path, "PGM maxval must be 1..65535");
   for (uint16_t v : frame.samples()) {
     if (v > maxval) {
@@ -180,7 +182,7 @@ void write_pgm(const std::string& path, const Frame<uint16_t>& frame, int maxval
     }
   }
   auto out = open_out(path);
-  out << "P5\n" << frame.width() << " " << frame.height() << "\n" << maxval << "\n";
+  out << (frame.channels() == 1 ? "P5\n" : "P6\n") << frame.width() << " " << frame.height() << "\n" << maxval << "\n";
   if (maxval < 256) {
     std::vector<char> bytes(frame.samples().begin(), frame.samples().end());
     out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
@@ -196,10 +198,20 @@ void write_pgm(const std::string& path, const Frame<uint16_t>& frame, int maxval
   finish(out, path);
 }
 
-void write_pgm(const std::string& path, const Frame<uint8_t>& frame, int maxval) {
+void write_pnm(const std::string& path, const Frame<uint8_t>& frame, int maxval) {
   Frame<uint16_t> wide(frame.width(), frame.height(), frame.channels());
   std::copy(frame.samples().begin(), frame.samples().end(), wide.samples().begin());
-  write_pgm(path, wide, maxval);
+  write_pnm(path, wide, maxval);
+}
+
+void write_pgm(const std::string& path, const Frame<uint16_t>& frame, int maxval) {
+  if (frame.channels() != 1) fail(ErrorCode::kInvalidInput, path, "PGM holds one channel");
+  write_pnm(path, frame, maxval);
+}
+
+void write_pgm(const std::string& path, const Frame<uint8_t>& frame, int maxval) {
+  if (frame.channels() != 1) fail(ErrorCode::kInvalidInput, path, "PGM holds one channel");
+  write_pnm(path, frame, maxval);
 }
 
 RawImage read_pnm(const std::string& path) {

@@ -14,7 +14,11 @@ namespace phosphor {
 void write_pfm(const std::string& path, const Frame<float>& frame);
 Frame<float> read_pfm(const std::string& path);
 
-// Binary PGM (P5) with the given maxval (1..65535); samples must be <= maxval.
+// Binary netpbm with the given maxval (1..65535); samples must be <= maxval: PGM (P5) for
+// one channel, PPM (P6) for three.
+void write_pnm(const std::string& path, const Frame<uint16_t>& frame, int maxval);
+void write_pnm(const std::string& path, const Frame<uint8_t>& frame, int maxval);
+// write_pnm for a frame that must have one channel (a PGM file).
 void write_pgm(const std::string& path, const Frame<uint16_t>& frame, int maxval);
 void write_pgm(const std::string& path, const Frame<uint8_t>& frame, int maxval);
 

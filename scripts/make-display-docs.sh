@@ -18,6 +18,9 @@ cp "$tmp/ssd1306/screen.png" "$img/preset-ssd1306-128x64.png"
 cp "$tmp/sharp/screen.png" "$img/preset-sharp-400x240.png"
 cp "$tmp/epd4/screen.png" "$img/preset-epd4-800x480.png"
 cp "$tmp/crt32/screen.png" "$img/preset-crt32-640x480.png"
+# A colour preset: the full-features scene, each component error-diffused on its own levels.
+"$phosphor" render docs/scenes/full.json --display rgb565-320x240 --method fs --out "$tmp/rgb565" >/dev/null
+cp "$tmp/rgb565/screen.png" "$img/preset-rgb565-320x240.png"
 
 # Square pixels with a gap against the Gaussian beam spot (sigma 0.45 pitch).
 "$phosphor" demo --display docs/displays/crt32-small.json --scale 6 --gap 1 --out "$tmp/square" >/dev/null

@@ -9,7 +9,7 @@ DisplayModel::DisplayModel(DisplaySpec spec) : spec_(std::move(spec)) {
   validate(spec_);
   // Power-on memory: level 0 everywhere (a framebuffer of zero bytes is not a level for
   // every storage mode, e.g. a grid-voltage code at cut-off).
-  framebuffer_ = encode(spec_, LevelFrame(spec_.width, spec_.height, 1));
+  framebuffer_ = encode(spec_, LevelFrame(spec_.width, spec_.height, spec_.channels()));
 }
 
 void DisplayModel::load_framebuffer(const std::vector<uint8_t>& bytes) {
@@ -18,7 +18,29 @@ void DisplayModel::load_framebuffer(const std::vector<uint8_t>& bytes) {
   framebuffer_ = bytes;
 }
 
+Frame<float> DisplayModel::relative_light(Plane plane) const {
+  if (!spec_.is_colour()) return relative_luminance(plane);
+  const LevelFrame levels = decode(spec_, framebuffer_);
+  const int channels = spec_.channels();
+  Frame<float> out(spec_.width, spec_.height, channels);
+  for (size_t i = 0; i < levels.samples().size(); ++i) {
+    const int c = static_cast<int>(i % channels);
+    out.samples()[i] = static_cast<float>(spec_.components[c].levels[levels.samples()[i]]);
+  }
+  return out;
+}
+
 Frame<float> DisplayModel::relative_luminance(Plane plane) const {
+  if (spec_.is_colour()) {
+    const Frame<float> rgb = relative_light(plane);
+    Frame<float> out(spec_.width, spec_.height, 1);
+    for (size_t p = 0; p < out.samples().size(); ++p) {
+      double y = 0.0;
+      for (int c = 0; c < 3; ++c) y += kRec709Luminance[c] * rgb.samples()[p * 3 + c];
+      out.samples()[p] = static_cast<float>(y);
+    }
+    return out;
+  }
   const LevelFrame levels = decode_plane(spec_, framebuffer_, plane);
   // The light of each level's own code, looked up once per level.
   const std::vector<uint32_t> codes = stored_values(spec_);

@@ -24,7 +24,11 @@ class DisplayModel {
   // Emitted (or, for reflective panels, reflected) light per pixel relative to the peak,
   // linear, 0..1, through the storage mode's own transfer: a grid-voltage code emits
   // a·(V − V_0)^γ at its DAC-rounded voltage, a fixed-point code its rounded fraction.
+  // A colour display: Y = 0.2126 R + 0.7152 G + 0.0722 B of its components' light.
   Frame<float> relative_luminance(Plane plane = Plane::kCurrent) const;
+  // The light itself: one channel (= relative_luminance) for a monochrome display, and
+  // r, g, b (each relative to its own peak, linear) for a colour display.
+  Frame<float> relative_light(Plane plane = Plane::kCurrent) const;
 
  private:
   DisplaySpec spec_;

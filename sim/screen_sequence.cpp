@@ -20,7 +20,7 @@ ScreenSequence::ScreenSequence(DisplaySpec spec, ScreenOptions options, bool phy
 Frame<uint8_t> ScreenSequence::show(const std::vector<uint8_t>& framebuffer) {
   model_.load_framebuffer(framebuffer);
   const DisplaySpec& d = model_.spec();
-  light_ = model_.relative_luminance(Plane::kCurrent);
+  light_ = model_.relative_light(Plane::kCurrent);  // r, g, b on a colour display
   if (physics_ && d.layout.order == MemoryOrder::kTwoPlane && d.physics.ghosting > 0.0) {
     // The panel first shows what the controller's previous plane holds; from then on it
     // remembers what it showed, ghosts included.

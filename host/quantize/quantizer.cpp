@@ -1,5 +1,6 @@
 #include "host/quantize/quantizer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -204,8 +205,19 @@ InputStats check_input(const Frame<float>& linear, const LevelTable& levels) {
 
 LevelFrame quantize_channels(const Method& method, const Frame<float>& linear, const LevelTable& levels,
                              const Options& options, InputStats* stats) {
+  return quantize_channels(method, linear, std::vector<LevelTable>(std::max(linear.channels(), 1), levels),
+                           options, stats);
+}
+
+LevelFrame quantize_channels(const Method& method, const Frame<float>& linear,
+                             const std::vector<LevelTable>& tables, const Options& options,
+                             InputStats* stats) {
   const int channels = linear.channels();
   if (channels < 1) throw Error(ErrorCode::kInvalidInput, "quantizer input has no channels");
+  if (tables.size() != static_cast<size_t>(channels)) {
+    throw Error(ErrorCode::kInvalidInput, "quantizer input has " + std::to_string(channels) + " channels but " +
+                                              std::to_string(tables.size()) + " level tables were given");
+  }
   const int n = method.expand;
   LevelFrame out;
   for (int c = 0; c < channels; ++c) {
@@ -213,6 +225,7 @@ LevelFrame quantize_channels(const Method& method, const Frame<float>& linear, c
     for (int y = 0; y < linear.height(); ++y) {
       for (int x = 0; x < linear.width(); ++x) plane.at(x, y) = linear.at(x, y, c);
     }
+    const LevelTable& levels = tables[c];
     const InputStats s = check_input(plane, levels);
     if (stats) {
       stats->below_min += s.below_min;

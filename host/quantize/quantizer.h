@@ -81,5 +81,10 @@ Frame<T> crop(const Frame<T>& f, int width, int height) {
 // results interleaved again: the LevelFrame has the input's channel count.
 LevelFrame quantize_channels(const Method& method, const Frame<float>& linear, const LevelTable& levels,
                              const Options& options, InputStats* stats = nullptr);
+// The same with a LevelTable per channel (a colour display's components, e.g. RGB565's
+// 32/64/32 levels): channel c against tables[c]; needs one table per channel.
+LevelFrame quantize_channels(const Method& method, const Frame<float>& linear,
+                             const std::vector<LevelTable>& tables, const Options& options,
+                             InputStats* stats = nullptr);
 
 }  // namespace phosphor::quantize

@@ -96,18 +96,101 @@ TEST_P(DemoOnPreset, WritesACorrectScreenAndLevels) {
   fs::remove_all(dir);
 }
 
-std::vector<std::string> preset_names() {
+std::vector<std::string> preset_names(bool colour) {
   std::vector<std::string> names;
-  for (const auto& d : display_presets()) names.push_back(d.name);
+  for (const auto& d : display_presets()) {
+    if (d.is_colour() == colour) names.push_back(d.name);
+  }
   return names;
 }
 
-INSTANTIATE_TEST_SUITE_P(AllPresets, DemoOnPreset, ::testing::ValuesIn(preset_names()),
-                         [](const auto& p) {
-                           std::string n = p.param;
-                           for (char& c : n) if (c == '-') c = '_';
-                           return n;
-                         });
+std::string test_name(const ::testing::TestParamInfo<std::string>& p) {
+  std::string n = p.param;
+  for (char& c : n) if (c == '-') c = '_';
+  return n;
+}
+
+INSTANTIATE_TEST_SUITE_P(AllPresets, DemoOnPreset, ::testing::ValuesIn(preset_names(false)), test_name);
+
+// A colour preset: the scene stays in colour through every file.
+class DemoOnColourPreset : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(DemoOnColourPreset, KeepsColourInEveryFile) {
+  const DisplaySpec& d = find_display_preset(GetParam());
+  const fs::path dir = fs::temp_directory_path() / ("phosphor_colour_" + std::to_string(::getpid()) + "_" + d.name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  // A red sphere on a blue floor: a scene whose colour must survive.
+  std::ofstream(dir / "scene.json") << R"({"camera": {"eye": [0, 1.6, 4.2], "target": [0, 0.8, 0]},
+    "ambient": 0.2,
+    "materials": [{"name": "floor", "kd": [0.1, 0.2, 0.7]}, {"name": "ball", "kd": [0.9, 0.25, 0.1]}],
+    "lights": [{"type": "point", "position": [2.5, 4, 3], "intensity": 3.5}],
+    "spheres": [{"center": [0, 1, 0], "radius": 1, "material": "ball"}],
+    "planes": [{"center": [0, 0, 0], "normal": [0, 1, 0], "half_size": 6, "material": "floor"}]})";
+  std::string out;
+  ASSERT_EQ(run_quiet("render " + (dir / "scene.json").string() + " --display " + d.name + " --method fs --out " +
+                          dir.string(),
+                      &out),
+            0)
+      << out;
+  // The built-in scene runs too (demo), in colour.
+  std::string demo_out;
+  ASSERT_EQ(run_quiet("demo --display " + d.name + " --out " + (dir / "demo").string(), &demo_out), 0) << demo_out;
+  EXPECT_TRUE(fs::exists(dir / "demo" / "levels.ppm"));
+
+  // intensity.pfm: the shaded frame in colour (PF), linear light.
+  const Frame<float> intensity = read_pfm((dir / "intensity.pfm").string());
+  ASSERT_EQ(intensity.channels(), 3);
+  double spread = 0;  // the scene is not grey: r, g, b differ somewhere
+  for (size_t p = 0; p < intensity.pixel_count(); ++p) {
+    spread = std::max(spread, std::abs(double(intensity.samples()[3 * p]) - intensity.samples()[3 * p + 2]));
+  }
+  EXPECT_GT(spread, 0.05) << "the scene has coloured materials";
+
+  // levels.ppm: k of r, g, b per pixel, equal to the device's bytes decoded.
+  EXPECT_FALSE(fs::exists(dir / "levels.pgm"));
+  const RawImage levels = read_pnm((dir / "levels.ppm").string());
+  ASSERT_EQ(levels.samples.channels(), 3);
+  EXPECT_EQ(levels.maxval, d.level_count() - 1);
+  std::ifstream fb_in(dir / "framebuffer.bin", std::ios::binary);
+  const std::vector<uint8_t> fb((std::istreambuf_iterator<char>(fb_in)), std::istreambuf_iterator<char>());
+  ASSERT_EQ(fb.size(), framebuffer_size(d));
+  const LevelFrame decoded = decode(d, fb);
+  ASSERT_EQ(decoded.samples().size(), levels.samples.samples().size());
+  for (size_t i = 0; i < decoded.samples().size(); ++i) {
+    ASSERT_EQ(decoded.samples()[i], levels.samples.samples()[i]) << d.name << " sample " << i;
+  }
+
+  // Each component keeps the scene's tone (error diffusion preserves the mean), whole
+  // frame average in linear light, per component against its own range.
+  for (int c = 0; c < 3; ++c) {
+    const LevelTable& t = d.components[c].levels;
+    double shaded = 0, shown = 0;
+    for (size_t p = 0; p < decoded.pixel_count(); ++p) {
+      shaded += std::clamp(static_cast<double>(intensity.samples()[3 * p + c]), t.min_intensity(), 1.0);
+      shown += t[decoded.samples()[3 * p + c]];
+    }
+    EXPECT_NEAR(shown / decoded.pixel_count(), shaded / decoded.pixel_count(), 0.01) << d.name << " channel " << c;
+  }
+
+  // screen.png: each pixel is its components' light, sRGB-encoded.
+  const RawImage screen = read_png((dir / "screen.png").string());
+  ASSERT_EQ(screen.samples.channels(), 3);
+  for (int y = 0; y < d.height; y += 7) {
+    for (int x = 0; x < d.width; x += 7) {
+      Frame<float> one(1, 1, 3);
+      for (int c = 0; c < 3; ++c) one.at(0, 0, c) = static_cast<float>(d.components[c].levels[decoded.at(x, y, c)]);
+      const Frame<uint8_t> px = sim::render_screen(one, {1, 0, "colour"});
+      for (int c = 0; c < 3; ++c) ASSERT_EQ(screen.samples.at(x, y, c), px.at(0, 0, c)) << d.name << " " << x << "," << y;
+    }
+  }
+  const auto report = nlohmann::json::parse(std::ifstream(dir / "report.json"));
+  EXPECT_EQ(report["display"]["spec"]["components"].size(), 3u);
+  EXPECT_EQ(report["errors"].size(), 12u);
+  fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(ColourPresets, DemoOnColourPreset, ::testing::ValuesIn(preset_names(true)), test_name);
 
 TEST(DemoOnSpecFile, ADisplayFromJson) {
   const fs::path dir = fs::temp_directory_path() / ("phosphor_specfile_" + std::to_string(::getpid()));

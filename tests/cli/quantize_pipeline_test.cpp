@@ -33,6 +33,16 @@ class QuantizePipeline : public ::testing::Test {
     }
     image_ = (dir_ / "ramp.png").string();
     write_png(image_, image);
+    Frame<uint8_t> colour(40, 24, 3);
+    for (int y = 0; y < 24; ++y) {
+      for (int x = 0; x < 40; ++x) {
+        colour.at(x, y, 0) = static_cast<uint8_t>(x * 255 / 39);
+        colour.at(x, y, 1) = static_cast<uint8_t>(y * 255 / 23);
+        colour.at(x, y, 2) = static_cast<uint8_t>(255 - (x + y) * 4);
+      }
+    }
+    colour_image_ = (dir_ / "colour.png").string();
+    write_png(colour_image_, colour);
   }
   void TearDown() override {
     std::error_code ec;
@@ -40,6 +50,7 @@ class QuantizePipeline : public ::testing::Test {
   }
   fs::path dir_;
   std::string image_;
+  std::string colour_image_;
 };
 
 TEST_F(QuantizePipeline, EveryMethodRunsOnEveryPreset) {
@@ -54,14 +65,21 @@ TEST_F(QuantizePipeline, EveryMethodRunsOnEveryPreset) {
       o.quantize.dbs_passes = 1;
       o.out_dir = (dir_ / "out").string();
       PipelineInput in;
-      in.image_path = image_;
-      in.source_name = image_;
+      in.image_path = preset.is_colour() ? colour_image_ : image_;
+      in.source_name = in.image_path;
       const PipelineResult r = run_pipeline(in, o);
-      ASSERT_EQ(r.figures.size(), 4u) << preset.name << " " << m.name;
+      // Four figures, for each colour component on a colour display.
+      ASSERT_EQ(r.figures.size(), preset.is_colour() ? 12u : 4u) << preset.name << " " << m.name;
       for (const auto& f : r.figures) EXPECT_FALSE(std::isnan(f.value)) << preset.name << " " << m.name << " " << f.name;
-      const RawImage levels = read_pnm((dir_ / "out" / "levels.pgm").string());
+      const RawImage levels =
+          read_pnm((dir_ / "out" / (preset.is_colour() ? "levels.ppm" : "levels.pgm")).string());
       ASSERT_EQ(levels.samples.width(), 40) << preset.name << " " << m.name;
       ASSERT_EQ(levels.samples.height(), 24) << preset.name << " " << m.name;
+      ASSERT_EQ(levels.samples.channels(), preset.channels()) << preset.name << " " << m.name;
+      for (size_t i = 0; i < levels.samples.samples().size(); ++i) {
+        ASSERT_LT(levels.samples.samples()[i], preset.channel_levels(static_cast<int>(i) % preset.channels()).levels())
+            << preset.name << " " << m.name;
+      }
     }
   }
 }
@@ -105,6 +123,24 @@ TEST_F(QuantizePipeline, SizeFlagQuantizesAtTheImagesOwnSizeAndReportsEveryFigur
   const RunResult fitted = run("quantize " + image_ + " --method bayer8 --out " + out);
   ASSERT_EQ(fitted.exit_code, 0) << fitted.output;
   EXPECT_NE(fitted.output.find("fitted"), std::string::npos) << fitted.output;
+
+  // A colour display: the colour image keeps its colour, each component gets its figures.
+  const RunResult c = run("quantize " + colour_image_ + " --display rgb565-320x240 --method fs --size 40x24 --out " + out);
+  ASSERT_EQ(c.exit_code, 0) << c.output;
+  const RawImage colour_levels = read_pnm(out + "/levels.ppm");
+  EXPECT_EQ(colour_levels.samples.channels(), 3);
+  EXPECT_EQ(colour_levels.maxval, 63);
+  // The red ramp runs left to right: its level rises across the frame, green does not.
+  EXPECT_LT(colour_levels.samples.at(0, 12, 0) + 20, colour_levels.samples.at(39, 12, 0));
+  const nlohmann::json cj = nlohmann::json::parse(std::ifstream(out + "/report.json"));
+  std::vector<std::string> colour_names;
+  for (const auto& e : cj["errors"]) {
+    colour_names.push_back(e["name"]);
+    EXPECT_NE(e["viewing_condition"].get<std::string>().find("colour component"), std::string::npos);
+  }
+  EXPECT_EQ(colour_names.size(), 12u);
+  EXPECT_EQ(colour_names[0], "hvs_psnr_db_r");
+  EXPECT_EQ(colour_names[11], "ssim_hvs_b");
 
   for (const char* bad : {"0x10", "40", "40x24x3", "axb", "99999x10"}) {
     const RunResult e = run("quantize " + image_ + " --size " + bad + " --out " + out);

@@ -1,5 +1,5 @@
 phosphor_test(driver_test
-  SOURCES level_table_test.cpp encode_test.cpp level_frame_test.cpp storage_test.cpp layout_test.cpp presets_test.cpp
+  SOURCES level_table_test.cpp encode_test.cpp level_frame_test.cpp storage_test.cpp layout_test.cpp presets_test.cpp colour_test.cpp
   LIBS phosphor::driver)
 add_subdirectory(hid)
 phosphor_test(driver_gud_test

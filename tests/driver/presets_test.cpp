@@ -42,9 +42,11 @@ TEST(Presets, ParametersAreTheOnesTheyClaim) {
 
 TEST(Presets, EveryPresetRoundTripsAllItsLevels) {
   for (const DisplaySpec& d : display_presets()) {
-    LevelFrame f(d.width, d.height, 1);
+    LevelFrame f(d.width, d.height, d.channels());
     for (int y = 0; y < d.height; ++y)
-      for (int x = 0; x < d.width; ++x) f.at(x, y) = static_cast<uint8_t>((x + 3 * y) % d.level_count());
+      for (int x = 0; x < d.width; ++x)
+        for (int c = 0; c < d.channels(); ++c)
+          f.at(x, y, c) = static_cast<uint8_t>((x + 3 * y + 7 * c) % d.channel_levels(c).levels());
     EXPECT_EQ(decode(d, encode(d, f)), f) << d.name;
   }
 }

@@ -36,8 +36,29 @@ TEST(DisplaySpecJson, EveryPresetSurvivesARoundTrip) {
     EXPECT_EQ(back.layout, d.layout);
     EXPECT_EQ(back.physics, d.physics);
     EXPECT_EQ(back.theme, d.theme);
-    EXPECT_EQ(stored_values(back), stored_values(d)) << d.name;
+    EXPECT_EQ(back.components, d.components) << d.name;
+    if (!d.is_colour()) EXPECT_EQ(stored_values(back), stored_values(d)) << d.name;
   }
+}
+
+TEST(DisplaySpecJson, AColourDisplayHasLevelsPerComponent) {
+  const DisplaySpec d = parse_display_spec(R"({
+    "name": "rgb332-panel", "width": 16, "height": 8,
+    "components": [
+      {"name": "r", "levels": {"count": 8, "spacing": "srgb"}, "bits": 3, "shift": 5},
+      {"name": "g", "levels": {"count": 8, "spacing": "linear"}, "bits": 3, "shift": 2},
+      {"name": "b", "levels": {"table": [0, 0.2, 0.5, 1]}, "bits": 2, "shift": 0}]})", "c.json");
+  ASSERT_TRUE(d.is_colour());
+  EXPECT_EQ(d.theme, "colour") << "a colour display's default theme";
+  EXPECT_EQ(d.layout.bits_per_pixel, 8) << "narrowest layout holding the pixel's 8 bits";
+  EXPECT_EQ(d.components[0].levels.spacing(), LevelSpacing::kSrgb);
+  EXPECT_EQ(d.components[1].levels.spacing(), LevelSpacing::kLinear);
+  EXPECT_EQ(d.components[2].levels[1], 0.2);
+  EXPECT_EQ(d.level_count(), 8);
+  // A based spec keeps the preset's components.
+  const DisplaySpec b = parse_display_spec(R"({"base": "rgb565-320x240", "width": 64, "height": 48})", "b.json");
+  EXPECT_EQ(b.components, find_display_preset("rgb565-320x240").components);
+  EXPECT_EQ(framebuffer_size(b), 64u * 48 * 2);
 }
 
 TEST(DisplaySpecJson, AFullSpecAndABasedSpec) {
@@ -87,9 +108,25 @@ TEST(DisplaySpecJson, BadSpecsNameTheFileAndThePath) {
       {R"({"base": "bilevel-640x480", "width": 100000})", "$.width: 100000 is outside"},
       {R"({"base": "bilevel-640x480", "physics": {"ghosting": 1.5}})", "physics.ghosting"},
       {R"({"base": "bilevel-640x480", "theme": "purple"})",
-       "$.theme: unknown screen theme 'purple'; known themes: white, green, amber, lcd, epaper; fix: "},
+       "$.theme: unknown screen theme 'purple'; known themes: white, green, amber, lcd, epaper, colour; fix: "},
       {R"({"width": 8, "height": 8, "levels": {"table": [0, "half", 1]}})",
        "$.levels.table[1]: expected a number, got string; fix: "},
+      {R"({"width": 8, "height": 8, "components": [{"name": "r", "levels": {"count": 2}, "bits": 1, "shift": 0}]})",
+       "$.components: holds 1 components; fix: give three: r, g, b"},
+      {R"({"width": 8, "height": 8, "components": [{"name": "r", "levels": {"count": 2}, "bits": 1}]})",
+       "$.components[0].shift: missing"},
+      {R"({"width": 8, "height": 8, "components": [{"name": "r", "levels": {"count": 2}, "bits": 9, "shift": 0}]})",
+       "$.components[0].bits: 9 is outside 1..8"},
+      {R"({"width": 8, "height": 8, "components": [{"name": "r", "levels": {"count": 2, "spacing": "srgb", "min_intensity": 0.1}, "bits": 1, "shift": 0}]})",
+       "$.components[0].levels.min_intensity: sRGB-coded levels start at 0"},
+      {R"({"width": 8, "height": 8, "levels": {"count": 2}, "components": []})",
+       "$.levels: a colour display has levels per component"},
+      {R"({"base": "rgb565-320x240", "levels": {"count": 4}})", "$.levels: base 'rgb565-320x240' is a colour display"},
+      {R"({"base": "rgb565-320x240", "components": [
+           {"name": "r", "levels": {"count": 64}, "bits": 5, "shift": 11},
+           {"name": "g", "levels": {"count": 64}, "bits": 6, "shift": 5},
+           {"name": "b", "levels": {"count": 32}, "bits": 5, "shift": 0}]})",
+       "components[0]: 64 levels do not fit in 5 bits"},
   };
   for (const Case& c : cases) {
     const std::string m = error_of(c.text);

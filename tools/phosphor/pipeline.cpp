@@ -103,7 +103,58 @@ void write_report(const std::string& path, const PipelineInput& in, const Pipeli
   if (!out) throw Error(ErrorCode::kIo, path + ": write failed");
 }
 
+// A grey image shown on a colour display: the same light in r, g and b.
+Frame<float> grey_to_rgb(const Frame<float>& grey) {
+  Frame<float> rgb(grey.width(), grey.height(), 3);
+  for (size_t i = 0; i < grey.samples().size(); ++i) {
+    for (int c = 0; c < 3; ++c) rgb.samples()[i * 3 + c] = grey.samples()[i];
+  }
+  return rgb;
+}
+
+Frame<float> channel(const Frame<float>& f, int c) {
+  Frame<float> plane(f.width(), f.height(), 1);
+  for (size_t i = 0; i < plane.samples().size(); ++i) plane.samples()[i] = f.samples()[i * f.channels() + c];
+  return plane;
+}
+
+// Every figure for each colour component on its own: channel c of the original against
+// channel c of the shown light, saturated to that component's levels, in linear light.
+std::vector<metrics::Figure> colour_figures(const Frame<float>& original, const Frame<float>& shown,
+                                            const DisplaySpec& d) {
+  std::vector<metrics::Figure> figures;
+  for (int c = 0; c < d.channels(); ++c) {
+    const ColourComponent& k = d.components[c];
+    for (metrics::Figure f : metrics::all_figures(channel(original, c), channel(shown, c), k.levels,
+                                                  metrics::ViewingCondition{})) {
+      f.name += "_" + k.name;
+      f.viewing_condition += "; colour component " + k.name + " alone, linear light relative to its own peak";
+      figures.push_back(std::move(f));
+    }
+  }
+  return figures;
+}
+
 }  // namespace
+
+Frame<float> load_for_display(const std::string& path, bool linear_input, const DisplaySpec& display) {
+  const Frame<float> image = load_linear_image(path, linear_input, !display.is_colour());
+  return display.is_colour() && image.channels() == 1 ? grey_to_rgb(image) : image;
+}
+
+LevelFrame quantize_for_display(const quantize::Method& method, const Frame<float>& linear,
+                                const DisplaySpec& display, const quantize::Options& options,
+                                quantize::InputStats* stats) {
+  if (display.is_colour()) {
+    // One component per colour: each channel against its own component's levels.
+    std::vector<LevelTable> tables;
+    for (const ColourComponent& c : display.components) tables.push_back(c.levels);
+    return quantize::quantize_channels(method, linear, tables, options, stats);
+  }
+  const quantize::InputStats s = quantize::check_input(linear, display.levels);
+  if (stats) *stats = s;
+  return method.run(linear, display.levels, options);
+}
 
 Frame<float> fit_to_display(const Frame<float>& image, int width, int height) {
   if (image.width() == width && image.height() == height) return image;
@@ -145,7 +196,9 @@ PipelineResult run_pipeline(const PipelineInput& in, const PipelineOptions& o) {
   if (in.scene) {
     StageTimer t(r.stages, "shade");
     shade::RenderStats stats;
-    linear = shade::render(*in.scene, scene_w, scene_h, {}, &stats);
+    shade::RenderOptions render;
+    render.colour = d.is_colour();  // a colour display keeps r, g, b; otherwise luminance
+    linear = shade::render(*in.scene, scene_w, scene_h, render, &stats);
     std::string used, unused;
     for (const auto& f : shade::feature_names(stats.features)) used += " " + f;
     for (const auto& f : shade::feature_names(shade::kAllFeatures & ~stats.features)) unused += " " + f;
@@ -156,7 +209,7 @@ PipelineResult run_pipeline(const PipelineInput& in, const PipelineOptions& o) {
   } else {
     skipped(r.stages, "shade", "input is an image");
     StageTimer t(r.stages, "load");
-    const Frame<float> image = load_linear_image(in.image_path, in.linear_image, true);
+    const Frame<float> image = load_for_display(in.image_path, in.linear_image, d);
     linear = fit_to_display(image, scene_w, scene_h);
     t.done(image.width() == scene_w && image.height() == scene_h
                ? "decoded to linear light"
@@ -168,13 +221,13 @@ PipelineResult run_pipeline(const PipelineInput& in, const PipelineOptions& o) {
   LevelFrame levels;
   {
     StageTimer t(r.stages, "quantize");
-    r.input_stats = quantize::check_input(linear, d.levels);
-    levels = method.run(linear, d.levels, o.quantize);
+    levels = quantize_for_display(method, linear, d, o.quantize, &r.input_stats);
     if (n > 1) {
       levels = quantize::crop(levels, d.width, d.height);
       linear = quantize::crop(quantize::expand_nearest(linear, n), d.width, d.height);
     }
-    t.done(o.method + (n > 1 ? " (" + std::to_string(n) + "x" + std::to_string(n) + " device pixels per scene pixel)" : ""));
+    t.done(o.method + (n > 1 ? " (" + std::to_string(n) + "x" + std::to_string(n) + " device pixels per scene pixel)" : "") +
+           (d.is_colour() ? "; r, g, b each against its own level table" : ""));
   }
   std::vector<uint8_t> framebuffer;
   {
@@ -183,18 +236,23 @@ PipelineResult run_pipeline(const PipelineInput& in, const PipelineOptions& o) {
     t.done(std::to_string(framebuffer.size()) + " bytes, " + to_string(d.storage) + ", " +
            std::to_string(d.layout.bits_per_pixel) + " bpp");
   }
-  Frame<float> luminance;
+  Frame<float> light;  // luminance, or r, g, b on a colour display
   {
     StageTimer t(r.stages, "display");
     sim::DisplayModel model(d);
     model.load_framebuffer(framebuffer);
-    luminance = model.relative_luminance();
+    light = model.relative_light();
     t.done("simulated " + d.name);
   }
   {
     StageTimer t(r.stages, "metrics");
-    r.figures = metrics::all_figures(linear, luminance, d.levels, metrics::ViewingCondition{});
-    t.done("HVS-PSNR, Gaussian PSNR, tone bias, SSIM(HVS); linear light");
+    if (d.is_colour()) {
+      r.figures = colour_figures(linear, light, d);
+      t.done("HVS-PSNR, Gaussian PSNR, tone bias, SSIM(HVS) per colour component r, g, b; linear light");
+    } else {
+      r.figures = metrics::all_figures(linear, light, d.levels, metrics::ViewingCondition{});
+      t.done("HVS-PSNR, Gaussian PSNR, tone bias, SSIM(HVS); linear light");
+    }
   }
   {
     StageTimer t(r.stages, "write");
@@ -204,7 +262,11 @@ PipelineResult run_pipeline(const PipelineInput& in, const PipelineOptions& o) {
       return r.files.back();
     };
     if (in.scene) write_pfm(file("intensity.pfm"), linear);
-    write_pgm(file("levels.pgm"), levels, d.level_count() - 1);
+    if (d.is_colour()) {
+      write_pnm(file("levels.ppm"), levels, d.level_count() - 1);  // k of r, g, b per pixel
+    } else {
+      write_pgm(file("levels.pgm"), levels, d.level_count() - 1);
+    }
     {
       const std::string p = file("framebuffer.bin");
       std::ofstream fb(p, std::ios::binary);
@@ -214,7 +276,7 @@ PipelineResult run_pipeline(const PipelineInput& in, const PipelineOptions& o) {
     }
     sim::ScreenOptions screen = o.screen;
     if (screen.theme.empty()) screen.theme = d.theme;
-    if (!o.physics) write_png(file("screen.png"), sim::render_screen(luminance, screen));
+    if (!o.physics) write_png(file("screen.png"), sim::render_screen(light, screen));
     t.done();
   }
   if (o.physics) {

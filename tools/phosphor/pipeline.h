@@ -50,4 +50,14 @@ PipelineResult run_pipeline(const PipelineInput& input, const PipelineOptions& o
 // Fits an image to the display size by area-averaging / nearest sampling in linear light.
 Frame<float> fit_to_display(const Frame<float>& image, int width, int height);
 
+// An image file in linear light as the display takes it: luminance for a monochrome
+// display; r, g, b for a colour display (a grey image then lights r = g = b).
+Frame<float> load_for_display(const std::string& path, bool linear_input, const DisplaySpec& display);
+
+// The method on the display: one channel against its levels, or each colour component's
+// channel against its own LevelTable (quantize_channels). Input statistics go to `stats`.
+LevelFrame quantize_for_display(const quantize::Method& method, const Frame<float>& linear,
+                                const DisplaySpec& display, const quantize::Options& options,
+                                quantize::InputStats* stats = nullptr);
+
 }  // namespace phosphor::cli

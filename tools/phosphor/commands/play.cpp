@@ -42,19 +42,19 @@ PHOSPHOR_COMMAND(35, [](CLI::App& app, int& exit_code) {
     sim::ScreenSequence sequence(d, o.screen, o.physics);
     LevelFrame previous;
     for (size_t i = 0; i < images->size(); ++i) {
-      const Frame<float> image = load_linear_image((*images)[i], *linear, true);
+      const Frame<float> image = load_for_display((*images)[i], *linear, d);
       // Resolution-expanding cells make n×n device pixels of each image pixel (as in render).
       const int n = method.expand;
       const Frame<float> fitted = fit_to_display(image, (d.width + n - 1) / n, (d.height + n - 1) / n);
-      LevelFrame levels = method.run(fitted, d.levels, o.quantize);
+      LevelFrame levels = quantize_for_display(method, fitted, d, o.quantize);
       if (n > 1) levels = quantize::crop(levels, d.width, d.height);
       // An e-paper driver writes the image it sent last into the previous plane.
       const bool two_plane = d.layout.order == MemoryOrder::kTwoPlane;
       const std::vector<uint8_t> fb = two_plane && i > 0 ? encode(d, levels, previous) : encode(d, levels);
       const std::string png = sequence.show_and_write(fb, o.out_dir);
-      char pgm[64];
-      std::snprintf(pgm, sizeof pgm, "levels-%04zu.pgm", i + 1);
-      write_pgm((std::filesystem::path(o.out_dir) / pgm).string(), levels, d.level_count() - 1);
+      char pgm[64];  // k per pixel; k of r, g, b (PPM) on a colour display
+      std::snprintf(pgm, sizeof pgm, d.is_colour() ? "levels-%04zu.ppm" : "levels-%04zu.pgm", i + 1);
+      write_pnm((std::filesystem::path(o.out_dir) / pgm).string(), levels, d.level_count() - 1);
       std::printf("frame %zu: %s -> %s\n", i + 1, (*images)[i].c_str(), png.c_str());
       previous = levels;
     }

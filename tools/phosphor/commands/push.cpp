@@ -149,9 +149,10 @@ PushTarget open_sim(const PushTargetRequest& r) {
     sim::ScreenOptions screen;
     screen.theme = spec.theme;
     const std::string png = (std::filesystem::path(out_dir) / "screen.png").string();
-    write_png(png, sim::render_screen(model.relative_luminance(), screen));
-    const std::string pgm = (std::filesystem::path(out_dir) / "levels.pgm").string();
-    write_pgm(pgm, rig->device->display().levels(), spec.level_count() - 1);
+    write_png(png, sim::render_screen(model.relative_light(), screen));
+    const std::string pgm =
+        (std::filesystem::path(out_dir) / (spec.is_colour() ? "levels.ppm" : "levels.pgm")).string();
+    write_pnm(pgm, rig->device->display().levels(), spec.level_count() - 1);
     return std::vector<std::string>{png, pgm};
   };
   target.keep_alive = rig;
@@ -184,12 +185,13 @@ LevelFrame make_levels(const std::string& input, bool linear_image, const Displa
   const int w = (d.width + n - 1) / n, h = (d.height + n - 1) / n;
   Frame<float> linear;
   if (is_scene(input)) {
-    linear = shade::render(shade::load_scene(input), w, h, {}, nullptr);
+    shade::RenderOptions render;
+    render.colour = d.is_colour();
+    linear = shade::render(shade::load_scene(input), w, h, render, nullptr);
   } else {
-    linear = fit_to_display(load_linear_image(input, linear_image, true), w, h);
+    linear = fit_to_display(load_for_display(input, linear_image, d), w, h);
   }
-  quantize::check_input(linear, d.levels);
-  LevelFrame levels = method.run(linear, d.levels, q);
+  LevelFrame levels = quantize_for_display(method, linear, d, q);
   if (n > 1) levels = quantize::crop(levels, d.width, d.height);
   return levels;
 }

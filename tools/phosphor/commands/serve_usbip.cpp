@@ -38,8 +38,9 @@ void save(sim::gud_sim::GudDisplay& display, const std::string& out) {
   sim::ScreenOptions screen;
   screen.theme = display.config().spec.theme;
   write_png((std::filesystem::path(out) / "screen.png").string(),
-            sim::render_screen(display.model().relative_luminance(), screen));
-  write_pgm((std::filesystem::path(out) / "levels.pgm").string(), display.levels(),
+            sim::render_screen(display.model().relative_light(), screen));
+  const bool colour = display.config().spec.is_colour();  // k of r, g, b: a PPM
+  write_pnm((std::filesystem::path(out) / (colour ? "levels.ppm" : "levels.pgm")).string(), display.levels(),
             display.config().spec.level_count() - 1);
 }
 

@@ -42,14 +42,16 @@ void run_view(const CommonFlags& flags, const ViewFlags& v) {
   std::vector<LevelFrame> frames;
   std::vector<Frame<float>> sources;
   if (v.images.empty()) {
-    sources.push_back(shade::render(shade::default_scene(), scene_w, scene_h));
+    shade::RenderOptions render;
+    render.colour = d.is_colour();
+    sources.push_back(shade::render(shade::default_scene(), scene_w, scene_h, render, nullptr));
   } else {
     for (const auto& path : v.images) {
-      sources.push_back(fit_to_display(load_linear_image(path, v.linear, true), scene_w, scene_h));
+      sources.push_back(fit_to_display(load_for_display(path, v.linear, d), scene_w, scene_h));
     }
   }
   for (const auto& s : sources) {
-    LevelFrame levels = method.run(s, d.levels, o.quantize);
+    LevelFrame levels = quantize_for_display(method, s, d, o.quantize);
     if (n > 1) levels = quantize::crop(levels, d.width, d.height);
     frames.push_back(std::move(levels));
   }
