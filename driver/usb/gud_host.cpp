@@ -272,8 +272,8 @@ Status GudHost::disable() {
 
 // ---- flush --------------------------------------------------------------------------------
 
-Status GudHost::flush(const GudDeviceInfo& info, uint8_t format, const LevelFrame& frame, int levels,
-                      Rect rect, bool resend_set_buffer, FlushStats& stats) {
+Status GudHost::flush(const GudDeviceInfo& info, uint8_t format, const LevelFrame& frame,
+                      const std::vector<int>& levels, Rect rect, bool resend_set_buffer, FlushStats& stats) {
   if (info.full_update) rect = {0, 0, frame.width(), frame.height()};
   // Pixels that share a byte go together: align x down to the format's block (R1: 8).
   const int block = gud::format_block_width(format);

@@ -70,9 +70,10 @@ class GudHost {
   Status enable(const GudDeviceInfo& info, uint8_t format);
   Status disable();
 
-  // Sends `rect` of `frame` (levels 0..levels-1) in `format`. With FULL_UPDATE the whole
+  // Sends `rect` of `frame` in `format`; `levels` holds the level count of each channel of
+  // the frame (one for grey, r, g, b for colour; gud_pixels.h). With FULL_UPDATE the whole
   // frame goes and SET_BUFFER is sent only when `resend_set_buffer` (after a failure).
-  Status flush(const GudDeviceInfo& info, uint8_t format, const LevelFrame& frame, int levels,
+  Status flush(const GudDeviceInfo& info, uint8_t format, const LevelFrame& frame, const std::vector<int>& levels,
                Rect rect, bool resend_set_buffer, FlushStats& stats);
 
  private:

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "driver/protocol/gud_pixels.h"
+
 namespace phosphor::usb {
 
 Rect union_rect(const Rect& a, const Rect& b) {
@@ -53,6 +55,66 @@ void GudTransport::drop_link() {
   link_.reset();
 }
 
+namespace {
+
+std::string offered_formats(const GudDeviceInfo& info) {
+  std::string offered;
+  for (uint8_t f : info.formats) offered += (offered.empty() ? "" : ", ") + std::string(gud::format_name(f));
+  return offered;
+}
+
+// The narrowest colour format the device offers whose r, g, b fields each hold every level
+// of the display's component (so the frame arrives exactly); the device's order breaks ties.
+Status choose_colour_format(const GudDeviceInfo& info, const DisplaySpec& spec, uint8_t& format) {
+  int best_bpp = 0;
+  for (uint8_t f : info.formats) {
+    const auto fields = gud::colour_fields(f);
+    if (!fields) continue;
+    bool holds = true;
+    for (int c = 0; c < 3; ++c) holds = holds && (1 << fields->bits[c]) >= spec.components[c].levels.levels();
+    const int bpp = gud::format_bits_per_pixel(f);
+    if (holds && (best_bpp == 0 || bpp < best_bpp)) {
+      best_bpp = bpp;
+      format = f;
+    }
+  }
+  if (best_bpp) return Status::Ok();
+  std::string need;
+  for (const ColourComponent& c : spec.components) {
+    need += (need.empty() ? "" : "/") + std::to_string(c.levels.levels());
+  }
+  return {ErrorCode::kUnsupported, "the device offers " + offered_formats(info) + "; colour display '" + spec.name +
+                                       "' with " + need + " levels (r/g/b) needs a colour format whose fields hold "
+                                       "them (XRGB1111, RGB332, RGB565, RGB888, XRGB8888 or ARGB8888, as wide as "
+                                       "needed)"};
+}
+
+// A device that describes itself with colour formats only: a colour display with the
+// levels of its widest offered format, sRGB-coded as such panels take their codes.
+void colour_display_of(const GudDeviceInfo& info, DisplaySpec& spec) {
+  int best = -1;
+  uint8_t widest = 0;
+  for (uint8_t f : info.formats) {
+    const auto fields = gud::colour_fields(f);
+    if (fields && fields->bits[1] > best) {
+      best = fields->bits[1];
+      widest = f;
+    }
+  }
+  const gud::ColourFields fields = *gud::colour_fields(widest);
+  static const char* const kNames[3] = {"r", "g", "b"};
+  int bits = 0;
+  for (int c = 0; c < 3; ++c) {
+    spec.components.push_back({kNames[c], LevelTable::srgb(1 << fields.bits[c]), fields.bits[c], fields.shift[c]});
+    bits = std::max(bits, fields.shift[c] + fields.bits[c]);
+  }
+  spec.levels = finest_component_levels(spec.components);
+  spec.layout = FramebufferLayout{bits <= 8 ? 8 : bits <= 16 ? 16 : 32, BitOrder::kLsbFirst, MemoryOrder::kRowMajor, 0};
+  spec.theme = "colour";
+}
+
+}  // namespace
+
 Status GudTransport::choose_format(const GudDeviceInfo& info, uint8_t& format, DisplaySpec& spec) const {
   const gud::DisplayMode& mode = info.mode();
   if (options_.display) {
@@ -71,21 +133,24 @@ Status GudTransport::choose_format(const GudDeviceInfo& info, uint8_t& format, D
     spec.levels = LevelTable::linear(bilevel ? 2 : 256);
     spec.storage = StorageMode::kLevelNumber;
     spec.layout = FramebufferLayout{bilevel ? 1 : 8, BitOrder::kMsbFirst, MemoryOrder::kRowMajor, 0};
+    const bool grey = info.offers(gud::kFormatR1) || info.offers(gud::kFormatR8);
+    if (!grey && std::any_of(info.formats.begin(), info.formats.end(), gud::is_colour_format)) {
+      colour_display_of(info, spec);
+    }
     spec.name = options_.scheme + ":" + std::to_string(spec.width) + "x" + std::to_string(spec.height);
     spec.description = "GUD display as it describes itself";
   }
+  if (spec.is_colour()) return choose_colour_format(info, spec, format);
   const int levels = spec.level_count();
   if (levels == 2 && info.offers(gud::kFormatR1)) {
     format = gud::kFormatR1;
   } else if (info.offers(gud::kFormatR8)) {
     format = gud::kFormatR8;  // 3..256 levels; four-level displays too (GUD has no 2-bit grey)
   } else {
-    std::string offered;
-    for (uint8_t f : info.formats) offered += (offered.empty() ? "" : ", ") + std::string(gud::format_name(f));
-    return {ErrorCode::kUnsupported, "the device offers " + offered + "; display '" + spec.name + "' with " +
-                                         std::to_string(levels) + " levels needs " +
+    return {ErrorCode::kUnsupported, "the device offers " + offered_formats(info) + "; display '" + spec.name +
+                                         "' with " + std::to_string(levels) + " levels needs " +
                                          (levels == 2 ? "R1 or R8" : "R8") +
-                                         " (phosphor drives grey displays only)"};
+                                         " (a grey display is sent as grey; pick a colour preset for a colour device)"};
   }
   return Status::Ok();
 }
@@ -104,7 +169,10 @@ Status GudTransport::connect_one(std::unique_ptr<UsbLink> link) {
   if (ever_connected_) {
     ++stats_.reconnects;
     needs_replay_ = true;
-    if (latest_ && (latest_->width() != spec.width || latest_->height() != spec.height)) latest_.reset();
+    if (latest_ && (latest_->width() != spec.width || latest_->height() != spec.height ||
+                    latest_->channels() != spec.channels())) {
+      latest_.reset();
+    }
   }
   ever_connected_ = true;
   info_ = std::move(info);
@@ -155,15 +223,27 @@ Status GudTransport::push(const LevelFrame& frame, const Rect& damage) {
   }
   const Rect full{0, 0, frame.width(), frame.height()};
   Rect rect = clamp_to(damage, frame.width(), frame.height());
-  const int levels = display_.level_count();
+  const int channels = display_.channels();
+  if (frame.channels() != channels) {
+    ++stats_.failed;
+    return {ErrorCode::kInvalidInput, "frame has " + std::to_string(frame.channels()) + " channel(s) but " + name_ +
+                                          " takes " + std::to_string(channels) +
+                                          (channels == 3 ? " (r, g, b)" : " (grey levels)")};
+  }
+  std::vector<int> levels;
+  for (int c = 0; c < channels; ++c) levels.push_back(display_.channel_levels(c).levels());
   for (int y = rect.y; y < rect.y + rect.height; ++y) {
     const uint8_t* row = frame.row(y);
     for (int x = rect.x; x < rect.x + rect.width; ++x) {
-      if (row[x] >= levels) {
-        ++stats_.failed;
-        return {ErrorCode::kInvalidInput, "pixel (" + std::to_string(x) + "," + std::to_string(y) + ") has level " +
-                                              std::to_string(row[x]) + " but " + name_ + " has " +
-                                              std::to_string(levels) + " levels"};
+      for (int c = 0; c < channels; ++c) {
+        const int k = row[x * channels + c];
+        if (k >= levels[c]) {
+          ++stats_.failed;
+          return {ErrorCode::kInvalidInput,
+                  "pixel (" + std::to_string(x) + "," + std::to_string(y) + ") has " +
+                      (channels == 3 ? display_.components[c].name + " " : std::string()) + "level " +
+                      std::to_string(k) + " but " + name_ + " has " + std::to_string(levels[c]) + " levels"};
+        }
       }
     }
   }

@@ -17,8 +17,20 @@ bool is_connector_request(uint8_t request) {
 
 GudDisplay::GudDisplay(GudDisplayConfig config)
     : config_(std::move(config)), model_(config_.spec),
-      levels_(config_.spec.width, config_.spec.height, 1) {
-  if (config_.formats.empty()) {
+      levels_(config_.spec.width, config_.spec.height, config_.spec.channels()) {
+  for (int c = 0; c < config_.spec.channels(); ++c) channel_levels_.push_back(config_.spec.channel_levels(c).levels());
+  if (config_.formats.empty() && config_.spec.is_colour()) {
+    // The narrowest colour format whose fields hold every component's levels.
+    for (uint8_t f : {gud::kFormatXrgb1111, gud::kFormatRgb332, gud::kFormatRgb565, gud::kFormatXrgb8888}) {
+      const gud::ColourFields fields = *gud::colour_fields(f);
+      bool holds = true;
+      for (int c = 0; c < 3; ++c) holds = holds && (1 << fields.bits[c]) >= channel_levels_[c];
+      if (holds) {
+        config_.formats = {f};
+        break;
+      }
+    }
+  } else if (config_.formats.empty()) {
     config_.formats = {config_.spec.level_count() == 2 ? gud::kFormatR1 : gud::kFormatR8};
   }
   if (config_.max_buffer_size == 0) {
@@ -166,8 +178,9 @@ usb::ControlResult GudDisplay::state_check(const usb::SetupPacket& setup, std::s
                                                            static_cast<uint16_t>(config_.spec.height));
   if (state->mode.hdisplay != native.hdisplay || state->mode.vdisplay != native.vdisplay ||
       state->connector != 0 ||
-      std::find(config_.formats.begin(), config_.formats.end(), state->format) == config_.formats.end()) {
-    return fail(setup, gud::kStatusInvalidParameter);
+      std::find(config_.formats.begin(), config_.formats.end(), state->format) == config_.formats.end() ||
+      gud::is_colour_format(state->format) != config_.spec.is_colour()) {
+    return fail(setup, gud::kStatusInvalidParameter);  // a colour panel shows colour formats only, grey grey
   }
   for (const gud::Property& p : state->properties) {
     const bool known =
@@ -259,7 +272,7 @@ void GudDisplay::finish_strip() {
   }
   const Rect rect{static_cast<int>(sb.x), static_cast<int>(sb.y), static_cast<int>(sb.width),
                   static_cast<int>(sb.height)};
-  gud::unpack_rect(pixels, config_.spec.level_count(), rect, committed_format(), levels_);
+  gud::unpack_rect(pixels, channel_levels_, rect, committed_format(), levels_);
   model_dirty_ = true;
   ++stats_.strips_completed;
   bulk_.clear();

@@ -24,7 +24,8 @@ namespace phosphor::sim::gud_sim {
 
 struct GudDisplayConfig {
   DisplaySpec spec;
-  // Formats offered; empty: R1 for a bilevel display, R8 otherwise.
+  // Formats offered; empty: R1 for a bilevel display, R8 for other grey ones, and for a
+  // colour display the narrowest of XRGB1111, RGB332, RGB565, XRGB8888 that holds its levels.
   std::vector<uint8_t> formats;
   uint32_t flags = 0;            // gud::kDisplayFlagStatusOnSet / kDisplayFlagFullUpdate
   bool lz4 = false;              // offer gud::kCompressionLz4
@@ -91,7 +92,8 @@ class GudDisplay {
   GudDisplayConfig config_;
   DisplayModel model_;
   bool model_dirty_ = false;
-  LevelFrame levels_;
+  LevelFrame levels_;             // one channel, or r, g, b on a colour display
+  std::vector<int> channel_levels_;  // level count of each channel of levels_
   uint8_t status_ = gud::kStatusOk;
   bool controller_enabled_ = false;
   bool display_enabled_ = false;

@@ -45,4 +45,15 @@ inline LevelFrame test_pattern(int width, int height, int levels, uint32_t seed 
   return f;
 }
 
+// A colour frame (r, g, b) using every level of each count, from test_pattern's noise.
+inline LevelFrame colour_test_pattern(int width, int height, const int (&levels)[3], uint32_t seed = 1) {
+  LevelFrame f(width, height, 3, 0);
+  for (int c = 0; c < 3; ++c) {
+    const LevelFrame plane = test_pattern(width, height, levels[c], seed + 101 * static_cast<uint32_t>(c));
+    for (int y = 0; y < height; ++y)
+      for (int x = 0; x < width; ++x) f.at(x, y, c) = plane.at((x * 5 + c) % width, y);
+  }
+  return f;
+}
+
 }  // namespace phosphor::testing

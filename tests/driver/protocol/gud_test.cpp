@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+
+#include "driver/error.h"
+
 #include "driver/protocol/gud_pixels.h"
 
 namespace phosphor::gud {
@@ -104,12 +109,12 @@ TEST(GudPixels, R1IsMsbFirstOneMeansOnRowsByteAligned) {
   f.at(0, 0) = 1;
   f.at(9, 0) = 1;
   f.at(1, 1) = 1;
-  const auto bytes = pack_rect(f, 2, {0, 0, 10, 2}, kFormatR1);
+  const auto bytes = pack_rect(f, {2}, {0, 0, 10, 2}, kFormatR1);
   EXPECT_EQ(bytes, (std::vector<uint8_t>{0x80, 0x40, 0x40, 0x00}));
   LevelFrame back(10, 2, 1, 0);
-  ASSERT_TRUE(unpack_rect(bytes, 2, {0, 0, 10, 2}, kFormatR1, back));
+  ASSERT_TRUE(unpack_rect(bytes, {2}, {0, 0, 10, 2}, kFormatR1, back));
   EXPECT_EQ(back, f);
-  EXPECT_FALSE(unpack_rect(std::span<const uint8_t>(bytes.data(), 3), 2, {0, 0, 10, 2}, kFormatR1, back));
+  EXPECT_FALSE(unpack_rect(std::span<const uint8_t>(bytes.data(), 3), {2}, {0, 0, 10, 2}, kFormatR1, back));
 }
 
 TEST(GudPixels, R8CarriesEveryLevelOfEveryLevelCountExactly) {
@@ -127,8 +132,75 @@ TEST(GudPixels, R8CarriesEveryLevelOfEveryLevelCountExactly) {
 TEST(GudPixels, RectanglesPackRelativeToTheirOrigin) {
   LevelFrame f(16, 4, 1, 0);
   f.at(9, 2) = 3;
-  const auto bytes = pack_rect(f, 4, {8, 2, 4, 1}, kFormatR8);
+  const auto bytes = pack_rect(f, {4}, {8, 2, 4, 1}, kFormatR8);
   EXPECT_EQ(bytes, (std::vector<uint8_t>{0, 255, 0, 0}));
+}
+
+LevelFrame rgb_pixels(std::initializer_list<std::array<uint8_t, 3>> px) {
+  LevelFrame f(static_cast<int>(px.size()), 1, 3, 0);
+  int x = 0;
+  for (const auto& p : px) {
+    for (int c = 0; c < 3; ++c) f.at(x, 0, c) = p[c];
+    ++x;
+  }
+  return f;
+}
+
+TEST(GudPixels, ColourFormatsPackAsTheKernelDefinesThem) {
+  // RGB565 LE with 32/64/32 levels: fields carry k as it is.
+  EXPECT_EQ(pack_rect(rgb_pixels({{31, 0, 0}, {0, 63, 0}, {0, 0, 31}}), {32, 64, 32}, {0, 0, 3, 1}, kFormatRgb565),
+            (std::vector<uint8_t>{0x00, 0xf8, 0xe0, 0x07, 0x1f, 0x00}));
+  // XRGB8888 LE: bytes b, g, r, x.
+  EXPECT_EQ(pack_rect(rgb_pixels({{0x12, 0x34, 0x56}}), {256, 256, 256}, {0, 0, 1, 1}, kFormatXrgb8888),
+            (std::vector<uint8_t>{0x56, 0x34, 0x12, 0x00}));
+  EXPECT_EQ(pack_rect(rgb_pixels({{0x12, 0x34, 0x56}}), {256, 256, 256}, {0, 0, 1, 1}, kFormatArgb8888),
+            (std::vector<uint8_t>{0x56, 0x34, 0x12, 0xff}));
+  EXPECT_EQ(pack_rect(rgb_pixels({{0x12, 0x34, 0x56}}), {256, 256, 256}, {0, 0, 1, 1}, kFormatRgb888),
+            (std::vector<uint8_t>{0x56, 0x34, 0x12}));
+  // RGB332: r 7..5, g 4..2, b 1..0.
+  EXPECT_EQ(pack_rect(rgb_pixels({{7, 0, 3}, {0, 7, 0}}), {8, 8, 4}, {0, 0, 2, 1}, kFormatRgb332),
+            (std::vector<uint8_t>{0xe3, 0x1c}));
+  // XRGB1111: two pixels a byte, the left in the high nibble, nibble 0RGB; odd width pads.
+  EXPECT_EQ(pack_rect(rgb_pixels({{1, 0, 0}, {0, 0, 1}, {1, 1, 1}}), {2, 2, 2}, {0, 0, 3, 1}, kFormatXrgb1111),
+            (std::vector<uint8_t>{0x41, 0x70}));
+  // Levels short of the field are scaled: 32 levels into XRGB8888's 8 bits, 31 → 255.
+  EXPECT_EQ(pack_rect(rgb_pixels({{31, 63, 16}}), {32, 64, 32}, {0, 0, 1, 1}, kFormatXrgb8888),
+            (std::vector<uint8_t>{0x84, 0xff, 0xff, 0x00}));  // 16·255/31 = 131.6 → 132
+}
+
+TEST(GudPixels, EveryColourFormatCarriesEveryLevelThatFitsExactly) {
+  const uint8_t formats[] = {kFormatXrgb1111, kFormatRgb332, kFormatRgb565, kFormatRgb888, kFormatXrgb8888,
+                             kFormatArgb8888};
+  for (uint8_t format : formats) {
+    const ColourFields fields = *colour_fields(format);
+    // Full fields and fields with fewer levels than codes (3 levels in 2 bits, ...).
+    for (int shrink : {0, 1}) {
+      std::vector<int> levels;
+      for (int c = 0; c < 3; ++c) levels.push_back(std::max(2, (1 << fields.bits[c]) - shrink * ((1 << fields.bits[c]) / 3)));
+      const int w = 37;  // odd: a half-filled last byte for XRGB1111
+      LevelFrame f(w, 9, 3, 0);
+      for (int y = 0; y < 9; ++y)
+        for (int x = 0; x < w; ++x)
+          for (int c = 0; c < 3; ++c) f.at(x, y, c) = static_cast<uint8_t>((x * 7 + y * 13 + c * 5) % levels[c]);
+      const Rect rect{0, 0, w, 9};
+      const auto bytes = pack_rect(f, levels, rect, format);
+      ASSERT_EQ(bytes.size(), format_pitch(format, w) * 9) << format_name(format);
+      LevelFrame back(w, 9, 3, 0);
+      ASSERT_TRUE(unpack_rect(bytes, levels, rect, format, back)) << format_name(format);
+      EXPECT_EQ(back, f) << format_name(format) << " shrink " << shrink;
+    }
+  }
+}
+
+TEST(GudPixels, ChannelsMustMatchTheFormat) {
+  LevelFrame grey(4, 1, 1, 0), colour(4, 1, 3, 0);
+  EXPECT_THROW(pack_rect(grey, {2}, {0, 0, 4, 1}, kFormatRgb565), Error);
+  EXPECT_THROW(pack_rect(colour, {32, 64, 32}, {0, 0, 4, 1}, kFormatR8), Error);
+  const std::vector<uint8_t> bytes(8, 0);
+  EXPECT_FALSE(unpack_rect(bytes, {2}, {0, 0, 4, 1}, kFormatRgb565, grey));
+  EXPECT_TRUE(unpack_rect(bytes, {32, 64, 32}, {0, 0, 4, 1}, kFormatRgb565, colour));
+  EXPECT_FALSE(is_colour_format(kFormatR8));
+  EXPECT_TRUE(is_colour_format(kFormatXrgb1111));
 }
 
 }  // namespace

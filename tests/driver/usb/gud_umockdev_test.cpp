@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "driver/encode.h"
+#include "driver/presets.h"
 #include "driver/usb/gud_transport.h"
 #include "driver/usb/libusb_link.h"
 #include "sim/bridge/umockdev_bridge.h"
@@ -51,8 +52,9 @@ class GudUmockdev : public ::testing::Test {
   }
   sim::gud_sim::GudDisplayStats device_stats() {
     std::lock_guard lock(bridge.device_mutex());
-    return gud->display().stats();
+    return device_stats_unlocked();
   }
+  sim::gud_sim::GudDisplayStats device_stats_unlocked() { return gud->display().stats(); }
   void add_fault(Fault f) {
     std::lock_guard lock(bridge.device_mutex());
     faults->add(std::move(f));
@@ -106,6 +108,94 @@ TEST_F(GudUmockdev, TwoHundredFiftySixLevelFrameArrivesBitIdenticalInStripsWithL
   EXPECT_EQ(on_screen(), frame);
   EXPECT_EQ(device_stats().set_buffers, 3u);  // 768 rows, 256 rows a strip
   EXPECT_GT(device_stats().lz4_strips, 0u);
+}
+
+TEST_F(GudUmockdev, Rgb565ColourFrameArrivesBitIdenticalAsRgb565) {
+  GudDisplayConfig c;
+  c.spec = find_display_preset("rgb565-320x240");
+  c.formats = {gud::kFormatXrgb8888, gud::kFormatRgb565, gud::kFormatR8};  // the host picks the exact fit
+  plug(c);
+  const LevelFrame frame = testing::colour_test_pattern(320, 240, {32, 64, 32}, 5);
+  const Status s = transport->push(frame, full(frame));
+  ASSERT_TRUE(s.ok()) << s.to_string();
+  EXPECT_EQ(transport->format(), gud::kFormatRgb565);
+  EXPECT_EQ(on_screen(), frame);
+  std::lock_guard lock(bridge.device_mutex());
+  EXPECT_EQ(gud->display().committed_state()->format, gud::kFormatRgb565);
+  EXPECT_EQ(device_stats_unlocked().bulk_bytes, 320u * 240 * 2);
+  // The device's framebuffer holds the preset's own RGB565 words.
+  EXPECT_EQ(gud->display().model().framebuffer(), encode(c.spec, frame));
+}
+
+TEST_F(GudUmockdev, Xrgb8888ColourFrameArrivesBitIdenticalInLz4Strips) {
+  GudDisplayConfig c;
+  c.spec = find_display_preset("xrgb8888-800x480");
+  c.lz4 = true;
+  c.max_buffer_size = 400 * 1024;  // 128 rows of 3200 bytes a strip
+  plug(c);
+  LevelFrame frame = testing::colour_test_pattern(800, 480, {256, 256, 256}, 11);
+  for (int y = 0; y < 200; ++y)
+    for (int x = 0; x < 800; ++x)
+      for (int ch = 0; ch < 3; ++ch) frame.at(x, y, ch) = static_cast<uint8_t>(x / 4 + 40 * ch);  // compressible
+  ASSERT_TRUE(transport->push(frame, full(frame)).ok());
+  EXPECT_EQ(transport->format(), gud::kFormatXrgb8888);
+  EXPECT_EQ(on_screen(), frame);
+  EXPECT_EQ(device_stats().set_buffers, 4u);  // 480 rows, 128 a strip
+  EXPECT_GT(device_stats().lz4_strips, 0u);
+  // Damage: one changed pixel in blue only travels as one pixel.
+  LevelFrame next = frame;
+  next.at(700, 400, 2) ^= 1;
+  const uint64_t before = device_stats().bulk_bytes;
+  ASSERT_TRUE(transport->push(next, {700, 400, 1, 1}).ok());
+  EXPECT_EQ(on_screen(), next);
+  EXPECT_EQ(device_stats().bulk_bytes - before, 4u);
+}
+
+TEST_F(GudUmockdev, Rgb565DisplayOnAnXrgb8888OnlyDeviceArrivesExactlyInWiderFields) {
+  GudDisplayConfig c;
+  c.spec = find_display_preset("rgb565-320x240");
+  c.formats = {gud::kFormatXrgb8888};
+  plug(c);
+  const LevelFrame frame = testing::colour_test_pattern(320, 240, {32, 64, 32}, 8);
+  ASSERT_TRUE(transport->push(frame, full(frame)).ok());
+  EXPECT_EQ(transport->format(), gud::kFormatXrgb8888);
+  EXPECT_EQ(on_screen(), frame);
+}
+
+TEST_F(GudUmockdev, ColourDisplayOnADeviceWithoutAWideEnoughFormatIsANamedError) {
+  GudDisplayConfig c;
+  c.spec = find_display_preset("rgb565-320x240");
+  c.formats = {gud::kFormatRgb332, gud::kFormatR8};
+  plug(c);
+  const Status s = transport->connect();
+  EXPECT_EQ(s.code, ErrorCode::kUnsupported);
+  EXPECT_NE(s.detail.find("the device offers RGB332, R8; colour display 'rgb565-320x240' with 32/64/32 levels"),
+            std::string::npos) << s.detail;
+}
+
+TEST_F(GudUmockdev, AGreyFrameForAColourDisplayIsRefusedNamingTheChannels) {
+  plug(find_display_preset("rgb565-320x240"));
+  const LevelFrame grey = testing::test_pattern(320, 240, 32);
+  const Status g = transport->push(grey, full(grey));
+  EXPECT_EQ(g.code, ErrorCode::kInvalidInput);
+  EXPECT_NE(g.detail.find("frame has 1 channel(s) but usb:1d50:614d takes 3 (r, g, b)"), std::string::npos) << g.detail;
+}
+
+TEST_F(GudUmockdev, ADeviceOfferingOnlyColourDescribesAColourDisplay) {
+  GudDisplayConfig c;
+  c.spec = find_display_preset("rgb565-320x240");
+  plug(c);
+  GudTransportOptions o;  // no display given: the device's formats say what it is
+  o.timeouts = {300, 300};
+  transport = std::make_unique<GudTransport>(libusb_opener({gud::kDefaultIds[0], gud::kDefaultIds[1]}), o);
+  ASSERT_TRUE(transport->connect().ok());
+  const DisplaySpec& d = transport->display();
+  ASSERT_TRUE(d.is_colour());
+  EXPECT_EQ(d.components[1].levels.levels(), 64);
+  EXPECT_EQ(transport->format(), gud::kFormatRgb565);
+  const LevelFrame frame = testing::colour_test_pattern(320, 240, {32, 64, 32}, 2);
+  ASSERT_TRUE(transport->push(frame, full(frame)).ok());
+  EXPECT_EQ(on_screen(), frame);
 }
 
 TEST_F(GudUmockdev, OnlyDamageTravelsAndUnchangedFramesSendNothing) {
