@@ -79,9 +79,9 @@ TEST(Colour, PresetLevelsAreSrgbCodedAndLinearInside) {
   EXPECT_EQ(g.spacing(), LevelSpacing::kSrgb);
   EXPECT_EQ(g[0], 0.0);
   EXPECT_EQ(g[63], 1.0);
-  // sRGB code 32/63 = 0.50794 decodes to ((0.50794 + 0.055)/1.055)^2.4 = 0.22123.
+  // sRGB code 32/63 = 0.50794 decodes to ((0.50794 + 0.055)/1.055)^2.4 = 0.22146.
   EXPECT_NEAR(g[32], std::pow((32.0 / 63 + 0.055) / 1.055, 2.4), 1e-12);
-  EXPECT_NEAR(g[32], 0.22123, 1e-4);
+  EXPECT_NEAR(g[32], 0.22146, 1e-5);
 }
 
 TEST(Colour, EveryFormatRoundTripsEveryLevelCombination) {

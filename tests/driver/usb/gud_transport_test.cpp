@@ -83,7 +83,13 @@ TEST(GudTransport, FrameArrivesBitIdenticalOnR1AndR8) {
 TEST(GudTransport, EveryPresetReceivesTheFrameInItsOwnStorageAndLayout) {
   for (const DisplaySpec& spec : display_presets()) {
     Rig rig(config_for(spec), spec);
-    const LevelFrame frame = testing::test_pattern(spec.width, spec.height, spec.level_count(), 13);
+    const LevelFrame frame =
+        spec.is_colour()
+            ? testing::colour_test_pattern(spec.width, spec.height,
+                                           {spec.components[0].levels.levels(), spec.components[1].levels.levels(),
+                                            spec.components[2].levels.levels()},
+                                           13)
+            : testing::test_pattern(spec.width, spec.height, spec.level_count(), 13);
     const Status s = rig.transport->push(frame, full(frame));
     ASSERT_TRUE(s.ok()) << spec.name << ": " << s.to_string();
     EXPECT_EQ(rig.display().levels(), frame) << spec.name;
