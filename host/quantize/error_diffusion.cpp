@@ -91,7 +91,7 @@ const char* kernel_name(DiffusionKernel k) {
   return "unknown";
 }
 
-// The display's levels in fixed point, with the nearest-level decision as a table.
+// The display's levels in fixed point and where the nearest-level decision changes.
 struct FixedLevels {
   explicit FixedLevels(const LevelTable& t) {
     const int count = t.levels();
@@ -99,36 +99,31 @@ struct FixedLevels {
     for (int k = 0; k < count; ++k) intensity[k] = static_cast<int32_t>(std::lround(t[k] * kOne));
     lo = intensity.front();
     hi = intensity.back();
-    mid = (intensity[0] + intensity[1] + 1) / 2;
-    nearest.resize(kOne + 1);
-    int k = 0;
-    for (int32_t u = 0; u <= kOne; ++u) {
-      // Midpoint rule in linear light: u at or above the midpoint takes the upper level,
-      // except between levels closer than 2^-16 (one fixed-point value, e.g. I_0 and I_1
-      // of a γ = 2.2, 256-level table), where only u above it does, so that an input at
-      // that value keeps the lower level and black stays level 0 (tests/stability).
-      while (k + 1 < count) {
-        const int64_t twice = 2 * static_cast<int64_t>(u), sum = static_cast<int64_t>(intensity[k]) + intensity[k + 1];
-        if (twice > sum || (twice == sum && intensity[k + 1] > intensity[k])) ++k;
-        else break;
-      }
-      nearest[u] = static_cast<uint8_t>(k);
+    // Midpoint rule in linear light: u at or above the midpoint takes the upper level,
+    // except between levels closer than 2^-16 (one fixed-point value, e.g. I_0 and I_1
+    // of a γ = 2.2, 256-level table), where only u above it does, so that an input at
+    // that value keeps the lower level and black stays level 0 (tests/stability). The
+    // thresholds never decrease with k, so the nearest level of u is the number of
+    // thresholds at or below it.
+    for (int k = 1; k < count; ++k) {
+      const int64_t sum = static_cast<int64_t>(intensity[k - 1]) + intensity[k];
+      upper.push_back(static_cast<int32_t>(intensity[k] > intensity[k - 1] ? (sum + 1) / 2 : sum / 2 + 1));
     }
   }
   std::vector<int32_t> intensity;
-  int32_t lo = 0, hi = kOne, mid = kOne / 2;
-  std::vector<uint8_t> nearest;  // index: u clamped to [0, kOne]
+  std::vector<int32_t> upper;  // upper[k-1]: the smallest u that takes level k or above
+  int32_t lo = 0, hi = kOne;
 };
 
-// Nearest-level decisions. Each returns the level of u and sets e = u - I_level; all three
-// give exactly FixedLevels::nearest's answer. The decision sits on the pixel-to-pixel
-// dependency chain of error diffusion, so the small cases avoid the 64 KiB table.
+// Nearest-level decisions. Each returns the level of u saturated to [0, 1] and sets
+// e = u - I_level. The decision sits on the pixel-to-pixel dependency chain of error
+// diffusion, so the small cases avoid a table load.
 //
 // Two levels: one compare against the midpoint and a mask, no branch (a dither's
 // decisions are as unpredictable as a branch can get).
 struct TwoLevels {
   explicit TwoLevels(const FixedLevels& L)
-      : mid(L.mid), lo(L.intensity[0]), step(L.intensity[1] - L.intensity[0]) {}
+      : mid((L.intensity[0] + L.intensity[1] + 1) / 2), lo(L.intensity[0]), step(L.intensity[1] - L.intensity[0]) {}
   int decide(int32_t u, int32_t& e) const {
     const int32_t up = u >= mid;
     e = u - lo - (-up & step);
@@ -137,20 +132,18 @@ struct TwoLevels {
   int32_t mid, lo, step;
 };
 
-// Up to kN levels (four: beyond, the compares cost more than the table's load): the level is the number of level thresholds at or below u, compared
-// all at once (independent compares, no load before the intensity lookup). threshold[k-1]
-// is the smallest u in [0, 1] that the table sends to level k or above; because the table
-// saturates u to [0, 1], a threshold of 0 becomes INT32_MIN and an unreachable one INT32_MAX.
+// Up to kN levels (four: beyond, the compares cost more than a table load): the level
+// is the number of thresholds at or below u, compared all at once. Saturating u to
+// [0, 1] first would change nothing but thresholds outside (0, 1], which become
+// INT32_MIN (always passed) and INT32_MAX (never).
 template <int kN>
 struct FewLevels {
   explicit FewLevels(const FixedLevels& L) {
     threshold.fill(INT32_MAX);
     intensity.fill(0);
-    const int count = static_cast<int>(L.intensity.size());
     std::copy(L.intensity.begin(), L.intensity.end(), intensity.begin());
-    int k = 1;
-    for (int32_t u = 0; u <= kOne && k < count; ++u) {
-      for (; k < count && L.nearest[u] >= k; ++k) threshold[k - 1] = u == 0 ? INT32_MIN : u;
+    for (size_t k = 0; k < L.upper.size(); ++k) {
+      threshold[k] = L.upper[k] <= 0 ? INT32_MIN : L.upper[k] > kOne ? INT32_MAX : L.upper[k];
     }
   }
   int decide(int32_t u, int32_t& e) const {
@@ -164,15 +157,21 @@ struct FewLevels {
   std::array<int32_t, kN> intensity;
 };
 
-// Any number of levels: the full table.
+// Any number of levels: a table over every u in [0, 1].
 struct ManyLevels {
-  explicit ManyLevels(const FixedLevels& L) : nearest(L.nearest.data()), intensity(L.intensity.data()) {}
+  explicit ManyLevels(const FixedLevels& L) : nearest(kOne + 1), intensity(L.intensity.data()) {
+    size_t k = 0;
+    for (int32_t u = 0; u <= kOne; ++u) {
+      while (k < L.upper.size() && u >= L.upper[k]) ++k;
+      nearest[u] = static_cast<uint8_t>(k);
+    }
+  }
   int decide(int32_t u, int32_t& e) const {
     const int k = nearest[std::clamp(u, 0, kOne)];
     e = u - intensity[k];
     return k;
   }
-  const uint8_t* nearest;
+  std::vector<uint8_t> nearest;
   const int32_t* intensity;
 };
 
