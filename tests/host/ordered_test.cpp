@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "driver/error.h"
 #include "host/quantize/quantizer.h"
 
@@ -106,6 +108,28 @@ TEST(Ordered, FlatFieldOnCellLevelsKeepsItsMeanOnANonUniformTable) {
       for (uint8_t s : f.samples()) mean += t[s];
       mean /= f.samples().size();
       EXPECT_NEAR(mean, v, 1e-6) << "k=" << k << " q=" << q;
+    }
+  }
+}
+
+TEST(Ordered, AFlatFieldBetweenTonesGetsTheNearestOfTheMatrixsTones) {
+  // The tone-bias bound of a 2x2 screen: a flat area can only show I_k + (q/4)·step, and
+  // the centred thresholds pick the nearest q, so |bias| <= step/8 and no placement of
+  // the four thresholds does better on every flat field.
+  const LevelTable t = LevelTable::from_table({0.0, 0.05, 0.3, 1.0});
+  const DitherMatrix d = seed_matrix_2x2();
+  for (int k = 0; k < 3; ++k) {
+    const double step = t[k + 1] - t[k];
+    for (int i = 0; i <= 40; ++i) {
+      const double f = i / 40.0;
+      const double v = t[k] + step * f;
+      const LevelFrame out = ordered_dither(Frame<float>(8, 8, 1, static_cast<float>(v)), t, d);
+      double mean = 0;
+      for (uint8_t s : out.samples()) mean += t[s];
+      mean /= out.samples().size();
+      const double nearest = t[k] + step * std::round(f * 4) / 4;
+      if (std::abs(f * 4 - std::floor(f * 4) - 0.5) > 1e-3) EXPECT_NEAR(mean, nearest, 1e-6) << "k=" << k << " f=" << f;
+      EXPECT_LE(std::abs(mean - v), step / 8 + 1e-6) << "k=" << k << " f=" << f;
     }
   }
 }

@@ -33,5 +33,19 @@ TEST(VariableDiffusion, FlatFieldsKeepTheirMeanOnAMultilevelTable) {
   }
 }
 
+TEST(VariableDiffusion, NoErrorLeavesThroughTheSides) {
+  // A 3-pixel-wide strip: every row ends at a side twice. Taps that would leave give
+  // their share to the others, so only the last row's error is lost (under one pixel).
+  const LevelTable t = LevelTable::linear(2);
+  for (VariableDiffusion m : {VariableDiffusion::kOstromoukhov, VariableDiffusion::kZhouFang}) {
+    for (float v : {0.03f, 0.3f, 0.5f, 0.77f}) {
+      const LevelFrame out = variable_diffusion(Frame<float>(3, 400, 1, v), t, m, 5);
+      double sum = 0;
+      for (uint8_t s : out.samples()) sum += t[s];
+      EXPECT_NEAR(sum, v * 1200.0, 3.0) << static_cast<int>(m) << " v=" << v;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace phosphor::quantize
