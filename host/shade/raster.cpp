@@ -95,12 +95,7 @@ class WorkerPool {
       ++generation_;
     }
     wake_.notify_all();
-    std::exception_ptr error;
-    try {
-      drain();
-    } catch (...) {
-      error = std::current_exception();
-    }
+    std::exception_ptr error = drain();
     std::unique_lock<std::mutex> lock(mutex_);
     done_.wait(lock, [&] { return finished_ == helpers_; });
     fn_ = nullptr;
@@ -114,8 +109,14 @@ class WorkerPool {
   static constexpr int kMaxWorkers = 255;
   WorkerPool() : pid_(getpid()) {}
 
-  void drain() {
-    for (int i = next_++; i < n_; i = next_++) (*fn_)(i);
+  // Runs this thread's share of the current job; an exception is handed back, not thrown.
+  std::exception_ptr drain() noexcept {
+    try {
+      for (int i = next_++; i < n_; i = next_++) (*fn_)(i);
+    } catch (...) {
+      return std::current_exception();
+    }
+    return nullptr;
   }
 
   void work(int id) {
@@ -128,12 +129,7 @@ class WorkerPool {
       seen = generation_;
       if (id >= helpers_) continue;  // this job wants fewer threads
       lock.unlock();
-      std::exception_ptr error;
-      try {
-        drain();
-      } catch (...) {
-        error = std::current_exception();
-      }
+      const std::exception_ptr error = drain();
       lock.lock();
       if (error && !error_) error_ = error;
       if (++finished_ == helpers_) done_.notify_one();
