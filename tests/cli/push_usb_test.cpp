@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 
 #include "driver/presets.h"
 #include "io/image_io.h"
@@ -80,7 +81,15 @@ TEST_F(PushUsb, SequenceAtAFrameRateReportsProgress) {
   const CommandRun r = phosphor("push " + in + " " + in + " --to usb:1d50:614d --fps 50 --repeat 3");
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("frame 6/6"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("unchanged 5"), std::string::npos) << r.out;  // the same picture six times
+  // The same picture six times: one delivery; the other five are either unchanged or, on a slow
+  // machine (sanitizers, load), coalesced into a later frame while one is in flight. Which of the
+  // two is timing; that none is delivered again or lost is the property.
+  std::smatch m;
+  const std::regex counts(R"(frame 6/6\s+delivered (\d+)\s+unchanged (\d+)\s+coalesced (\d+)\s+failed (\d+))");
+  ASSERT_TRUE(std::regex_search(r.out, m, counts)) << r.out;
+  EXPECT_EQ(std::stoi(m[1]), 1) << r.out;
+  EXPECT_EQ(std::stoi(m[2]) + std::stoi(m[3]), 5) << r.out;
+  EXPECT_EQ(std::stoi(m[4]), 0) << r.out;
 }
 
 TEST_F(PushUsb, ListDevicesShowsTheDisplayAndHowToReachIt) {
