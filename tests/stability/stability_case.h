@@ -28,6 +28,7 @@ struct Case {
 std::vector<Case> shading_cases();
 std::vector<Case> quantizer_cases();
 std::vector<Case> limit_cases();
+std::vector<Case> storage_cases();
 
 // Helpers shared by the case files.
 inline std::string fmt(double v) {

@@ -10,7 +10,7 @@ namespace phosphor::stability {
 
 std::vector<Case> all_cases() {
   std::vector<Case> all;
-  for (auto&& part : {shading_cases(), quantizer_cases(), limit_cases()}) {
+  for (auto&& part : {shading_cases(), quantizer_cases(), storage_cases(), limit_cases()}) {
     all.insert(all.end(), part.begin(), part.end());
   }
   return all;
