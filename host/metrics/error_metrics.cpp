@@ -19,6 +19,7 @@ Frame<float> displayed_intensity(const LevelFrame& levels, const LevelTable& tab
 }
 
 namespace {
+
 Frame<float> saturate(const Frame<float>& f, const LevelTable& t) {
   Frame<float> out = f;
   const float lo = static_cast<float>(t.min_intensity()), hi = static_cast<float>(t.max_intensity());
@@ -26,81 +27,47 @@ Frame<float> saturate(const Frame<float>& f, const LevelTable& t) {
   return out;
 }
 
-// Separable Gaussian, edges clamped.
-Frame<float> blur(const Frame<float>& f, double sigma) {
-  const int r = std::max(1, static_cast<int>(std::ceil(3 * sigma)));
-  std::vector<double> k(2 * r + 1);
-  double sum = 0;
-  for (int i = -r; i <= r; ++i) sum += k[i + r] = std::exp(-0.5 * i * i / (sigma * sigma));
-  for (double& v : k) v /= sum;
-  const int w = f.width(), h = f.height();
-  Frame<float> tmp(w, h, 1), out(w, h, 1);
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
-      double acc = 0;
-      for (int i = -r; i <= r; ++i) acc += k[i + r] * f.at(std::clamp(x + i, 0, w - 1), y);
-      tmp.at(x, y) = static_cast<float>(acc);
-    }
-  }
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
-      double acc = 0;
-      for (int i = -r; i <= r; ++i) acc += k[i + r] * tmp.at(x, std::clamp(y + i, 0, h - 1));
-      out.at(x, y) = static_cast<float>(acc);
-    }
-  }
-  return out;
-}
-}  // namespace
-
-Figure tone_bias(const Frame<float>& original, const Frame<float>& displayed, const LevelTable& t) {
-  const Frame<float> o = saturate(original, t);
-  double sum = 0;
-  for (size_t i = 0; i < o.samples().size(); ++i) sum += displayed.samples()[i] - o.samples()[i];
-  return {"tone_bias", sum / static_cast<double>(o.samples().size()),
-          "none: whole-image mean of linear intensity"};
-}
-
-Figure gaussian_psnr(const Frame<float>& original, const Frame<float>& displayed, const LevelTable& t,
-                     double sigma) {
-  const Frame<float> a = blur(saturate(original, t), sigma);
-  const Frame<float> b = blur(displayed, sigma);
-  double se = 0;
-  for (size_t i = 0; i < a.samples().size(); ++i) {
-    const double d = a.samples()[i] - b.samples()[i];
-    se += d * d;
-  }
-  const double mse = se / static_cast<double>(a.samples().size());
-  const double psnr = mse > 0 ? 10.0 * std::log10(1.0 / mse) : std::numeric_limits<double>::infinity();
-  return {"gaussian_psnr_db", psnr,
-          "gaussian blur sigma=" + std::to_string(sigma).substr(0, 4) + " px, linear light, peak 1"};
-}
-
-namespace {
 double psnr_of(double mse) {
   return mse > 0 ? 10.0 * std::log10(1.0 / mse) : std::numeric_limits<double>::infinity();
 }
 
-// Separable Gaussian with wrap-around edges (for SSIM's window).
-Frame<float> blur_circular(const Frame<float>& f, double sigma, int radius) {
-  std::vector<float> k(2 * radius + 1);
+// A normalised Gaussian kernel of 2·radius + 1 taps.
+std::vector<double> gaussian_kernel(double sigma, int radius) {
+  std::vector<double> k(2 * radius + 1);
   double sum = 0;
-  for (int i = -radius; i <= radius; ++i) sum += k[i + radius] = static_cast<float>(std::exp(-0.5 * i * i / (sigma * sigma)));
-  for (float& v : k) v = static_cast<float>(v / sum);
-  const int w = f.width(), h = f.height();
-  Frame<float> tmp(w, h, 1), out(w, h, 1);
+  for (int i = -radius; i <= radius; ++i) sum += k[i + radius] = std::exp(-0.5 * i * i / (sigma * sigma));
+  for (double& v : k) v /= sum;
+  return k;
+}
+
+enum class Edge { kClamp, kWrap };
+
+int edge_index(int i, int n, Edge edge) {
+  return edge == Edge::kClamp ? std::clamp(i, 0, n - 1) : ((i % n) + n) % n;
+}
+
+// Separable convolution with a (2r+1)-tap kernel, in double: rows through a padded copy,
+// then columns as whole-row multiply-adds (contiguous, vectorised).
+template <typename T>
+Frame<double> blur(const Frame<T>& f, const std::vector<double>& k, Edge edge) {
+  const int w = f.width(), h = f.height(), r = static_cast<int>(k.size() / 2);
+  Frame<double> tmp(w, h, 1), out(w, h, 1);
+  std::vector<double> padded(static_cast<size_t>(w) + 2 * r);
   for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
-      float acc = 0;
-      for (int i = -radius; i <= radius; ++i) acc += k[i + radius] * f.at(((x + i) % w + w) % w, y);
-      tmp.at(x, y) = acc;
+    const T* src = f.row(y);
+    for (int i = 0; i < w + 2 * r; ++i) padded[i] = src[edge_index(i - r, w, edge)];
+    double* __restrict dst = tmp.row(y);
+    for (int i = 0; i <= 2 * r; ++i) {
+      const double kv = k[i];
+      const double* s = padded.data() + i;
+      for (int x = 0; x < w; ++x) dst[x] += kv * s[x];
     }
   }
   for (int y = 0; y < h; ++y) {
-    for (int i = -radius; i <= radius; ++i) {
-      const float* src = tmp.row(((y + i) % h + h) % h);
-      float* dst = out.row(y);
-      const float kv = k[i + radius];
+    double* __restrict dst = out.row(y);
+    for (int i = -r; i <= r; ++i) {
+      const double* src = tmp.row(edge_index(y + i, h, edge));
+      const double kv = k[i + r];
       for (int x = 0; x < w; ++x) dst[x] += kv * src[x];
     }
   }
@@ -115,53 +82,153 @@ void check_same_size(const Frame<float>& a, const Frame<float>& b, const char* w
                                               " must be single-channel frames of one size");
   }
 }
+
+// SSIM (Wang et al. 2004) window: 11×11 Gaussian, σ = 1.5, wrap-around edges.
+constexpr double kSsimSigma = 1.5;
+constexpr int kSsimRadius = 5;
+const std::vector<double>& ssim_window() {
+  static const std::vector<double> k = gaussian_kernel(kSsimSigma, kSsimRadius);
+  return k;
+}
+
+// mean((a − b)²) over two frames of one size.
+template <typename A, typename B>
+double mean_squared_difference(const Frame<A>& a, const Frame<B>& b) {
+  double se = 0;
+  for (size_t i = 0; i < a.samples().size(); ++i) {
+    const double d = static_cast<double>(a.samples()[i]) - static_cast<double>(b.samples()[i]);
+    se += d * d;
+  }
+  return se / static_cast<double>(a.samples().size());
+}
+
+Figure bias_figure(const Frame<float>& saturated, const Frame<float>& displayed) {
+  double sum = 0;
+  for (size_t i = 0; i < saturated.samples().size(); ++i) {
+    sum += static_cast<double>(displayed.samples()[i]) - saturated.samples()[i];
+  }
+  return {"tone_bias", sum / static_cast<double>(saturated.samples().size()),
+          "none: whole-image mean of linear intensity"};
+}
+
+int gaussian_radius(double sigma) { return std::max(1, static_cast<int>(std::ceil(3 * sigma))); }
+
+std::string gaussian_condition(double sigma) {
+  return "gaussian blur sigma=" + std::to_string(sigma).substr(0, 4) + " px, linear light, peak 1";
+}
+
 }  // namespace
+
+Figure tone_bias(const Frame<float>& original, const Frame<float>& displayed, const LevelTable& t) {
+  check_same_size(original, displayed, "tone_bias");
+  return bias_figure(saturate(original, t), displayed);
+}
+
+Figure gaussian_psnr(const Frame<float>& original, const Frame<float>& displayed, const LevelTable& t,
+                     double sigma) {
+  check_same_size(original, displayed, "gaussian_psnr");
+  const std::vector<double> k = gaussian_kernel(sigma, gaussian_radius(sigma));
+  const Frame<double> a = blur(saturate(original, t), k, Edge::kClamp);
+  const Frame<double> b = blur(displayed, k, Edge::kClamp);
+  return {"gaussian_psnr_db", psnr_of(mean_squared_difference(a, b)), gaussian_condition(sigma)};
+}
 
 Figure hvs_psnr(const Frame<float>& original, const Frame<float>& displayed, const LevelTable& t,
                 const ViewingCondition& viewing) {
   check_same_size(original, displayed, "hvs_psnr");
-  Frame<float> diff = saturate(original, t);
-  for (size_t i = 0; i < diff.samples().size(); ++i) diff.samples()[i] -= displayed.samples()[i];
-  const Frame<float> seen = filter(diff, nasanen_psf(viewing));
-  double se = 0;
-  for (float v : seen.samples()) se += static_cast<double>(v) * v;
-  return {"hvs_psnr_db", psnr_of(se / static_cast<double>(seen.samples().size())),
-          viewing.describe() + ", circular boundary, peak 1"};
+  return FigureReference(original, t, viewing).hvs_psnr(displayed);
 }
 
 Figure ssim_hvs(const Frame<float>& original, const Frame<float>& displayed, const LevelTable& t,
                 const ViewingCondition& viewing) {
   check_same_size(original, displayed, "ssim_hvs");
-  const Psf psf = nasanen_psf(viewing);
-  const Frame<float> x = filter(saturate(original, t), psf);
-  const Frame<float> y = filter(displayed, psf);
-  Frame<float> xx = x, yy = y, xy = x;
-  for (size_t i = 0; i < x.samples().size(); ++i) {
-    xx.samples()[i] = x.samples()[i] * x.samples()[i];
-    yy.samples()[i] = y.samples()[i] * y.samples()[i];
-    xy.samples()[i] = x.samples()[i] * y.samples()[i];
-  }
-  const double sigma = 1.5;
-  const int radius = 5;  // the 11×11 window
-  const Frame<float> mx = blur_circular(x, sigma, radius), my = blur_circular(y, sigma, radius);
-  const Frame<float> mxx = blur_circular(xx, sigma, radius), myy = blur_circular(yy, sigma, radius),
-                     mxy = blur_circular(xy, sigma, radius);
-  const double c1 = 0.01 * 0.01, c2 = 0.03 * 0.03;
-  double sum = 0;
-  for (size_t i = 0; i < x.samples().size(); ++i) {
-    const double ux = mx.samples()[i], uy = my.samples()[i];
-    const double vx = mxx.samples()[i] - ux * ux, vy = myy.samples()[i] - uy * uy;
-    const double cxy = mxy.samples()[i] - ux * uy;
-    sum += ((2 * ux * uy + c1) * (2 * cxy + c2)) / ((ux * ux + uy * uy + c1) * (vx + vy + c2));
-  }
-  return {"ssim_hvs", sum / static_cast<double>(x.samples().size()),
-          viewing.describe() + " on both images, then SSIM 11x11 Gaussian window sigma 1.5"};
+  return FigureReference(original, t, viewing).ssim_hvs(displayed);
 }
 
 std::vector<Figure> all_figures(const Frame<float>& original, const Frame<float>& displayed, const LevelTable& t,
                                 const ViewingCondition& viewing) {
-  return {hvs_psnr(original, displayed, t, viewing), gaussian_psnr(original, displayed, t, 1.0),
-          tone_bias(original, displayed, t), ssim_hvs(original, displayed, t, viewing)};
+  check_same_size(original, displayed, "all_figures");
+  return FigureReference(original, t, viewing).figures(displayed);
+}
+
+FigureReference::FigureReference(const Frame<float>& original, const LevelTable& table,
+                                 const ViewingCondition& viewing, double gaussian_sigma)
+    : width_(original.width()),
+      height_(original.height()),
+      viewing_(viewing),
+      sigma_(gaussian_sigma),
+      psf_(nasanen_psf(viewing)) {
+  if (original.channels() != 1) {
+    throw Error(ErrorCode::kInvalidInput, "error figures: the original has " + std::to_string(original.channels()) +
+                                              " channels; they compare single-channel intensity frames");
+  }
+  if (!(gaussian_sigma > 0.0 && gaussian_sigma <= 64.0)) {
+    throw Error(ErrorCode::kInvalidInput,
+                "gaussian_psnr: sigma " + std::to_string(gaussian_sigma) + " px is outside (0, 64]");
+  }
+  saturated_ = saturate(original, table);
+  blurred_ = blur(saturated_, gaussian_kernel(sigma_, gaussian_radius(sigma_)), Edge::kClamp);
+  seen_ = filter_exact(saturated_, psf_);
+  seen_mean_ = blur(seen_, ssim_window(), Edge::kWrap);
+  Frame<double> squared = seen_;
+  for (double& v : squared.samples()) v *= v;
+  seen_sq_mean_ = blur(squared, ssim_window(), Edge::kWrap);
+}
+
+void FigureReference::check(const Frame<float>& displayed, const char* what) const {
+  check_same_size(saturated_, displayed, what);
+}
+
+Figure FigureReference::tone_bias(const Frame<float>& displayed) const {
+  check(displayed, "tone_bias");
+  return bias_figure(saturated_, displayed);
+}
+
+Figure FigureReference::gaussian_psnr(const Frame<float>& displayed) const {
+  check(displayed, "gaussian_psnr");
+  const Frame<double> b = blur(displayed, gaussian_kernel(sigma_, gaussian_radius(sigma_)), Edge::kClamp);
+  return {"gaussian_psnr_db", psnr_of(mean_squared_difference(blurred_, b)), gaussian_condition(sigma_)};
+}
+
+Figure FigureReference::hvs_psnr_seen(const Frame<double>& y) const {
+  return {"hvs_psnr_db", psnr_of(mean_squared_difference(seen_, y)), viewing_.describe() + ", circular boundary, peak 1"};
+}
+
+Figure FigureReference::ssim_seen(const Frame<double>& y) const {
+  Frame<double> yy = y, xy = y;
+  for (size_t i = 0; i < y.samples().size(); ++i) {
+    yy.samples()[i] = y.samples()[i] * y.samples()[i];
+    xy.samples()[i] = seen_.samples()[i] * y.samples()[i];
+  }
+  const Frame<double> my = blur(y, ssim_window(), Edge::kWrap);
+  const Frame<double> myy = blur(yy, ssim_window(), Edge::kWrap);
+  const Frame<double> mxy = blur(xy, ssim_window(), Edge::kWrap);
+  const double c1 = 0.01 * 0.01, c2 = 0.03 * 0.03;
+  double sum = 0;
+  for (size_t i = 0; i < y.samples().size(); ++i) {
+    const double ux = seen_mean_.samples()[i], uy = my.samples()[i];
+    const double vx = seen_sq_mean_.samples()[i] - ux * ux, vy = myy.samples()[i] - uy * uy;
+    const double cxy = mxy.samples()[i] - ux * uy;
+    sum += ((2 * ux * uy + c1) * (2 * cxy + c2)) / ((ux * ux + uy * uy + c1) * (vx + vy + c2));
+  }
+  return {"ssim_hvs", sum / static_cast<double>(y.samples().size()),
+          viewing_.describe() + " on both images, then SSIM 11x11 Gaussian window sigma 1.5"};
+}
+
+Figure FigureReference::hvs_psnr(const Frame<float>& displayed) const {
+  check(displayed, "hvs_psnr");
+  return hvs_psnr_seen(filter_exact(displayed, psf_));
+}
+
+Figure FigureReference::ssim_hvs(const Frame<float>& displayed) const {
+  check(displayed, "ssim_hvs");
+  return ssim_seen(filter_exact(displayed, psf_));
+}
+
+std::vector<Figure> FigureReference::figures(const Frame<float>& displayed) const {
+  check(displayed, "error figures");
+  const Frame<double> seen = filter_exact(displayed, psf_);
+  return {hvs_psnr_seen(seen), gaussian_psnr(displayed), tone_bias(displayed), ssim_seen(seen)};
 }
 
 }  // namespace phosphor::metrics

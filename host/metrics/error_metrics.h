@@ -41,4 +41,41 @@ Figure ssim_hvs(const Frame<float>& original, const Frame<float>& displayed, con
 std::vector<Figure> all_figures(const Frame<float>& original, const Frame<float>& displayed,
                                 const LevelTable& table, const ViewingCondition& viewing = {});
 
+// The figures above for any number of displayed frames against one original (every method
+// of a report on the same frame). What depends only on the original — saturated to the
+// display's range, blurred, seen through the eye and SSIM's window means — is computed
+// once here; figures() filters each displayed frame once for all four. The functions
+// above are this with one frame. Filtering is in double precision (vision_filter.h's
+// filter_exact), so the HVS error h*x − h*y is exact to rounding.
+class FigureReference {
+ public:
+  // Throws Error(kInvalidInput) for a frame that is not single-channel or a bad viewing
+  // condition.
+  FigureReference(const Frame<float>& original, const LevelTable& table, const ViewingCondition& viewing = {},
+                  double gaussian_sigma = 1.0);
+
+  // hvs_psnr_db, gaussian_psnr_db, tone_bias, ssim_hvs; `displayed` must be the size of the
+  // original (Error(kInvalidInput) otherwise).
+  std::vector<Figure> figures(const Frame<float>& displayed) const;
+  Figure tone_bias(const Frame<float>& displayed) const;
+  Figure gaussian_psnr(const Frame<float>& displayed) const;
+  Figure hvs_psnr(const Frame<float>& displayed) const;
+  Figure ssim_hvs(const Frame<float>& displayed) const;
+
+ private:
+  void check(const Frame<float>& displayed, const char* what) const;
+  Figure hvs_psnr_seen(const Frame<double>& seen_displayed) const;
+  Figure ssim_seen(const Frame<double>& seen_displayed) const;
+
+  int width_ = 0, height_ = 0;
+  ViewingCondition viewing_;
+  double sigma_ = 1.0;
+  Psf psf_;
+  Frame<float> saturated_;      // the original clamped to [I_0, I_{L-1}]
+  Frame<double> blurred_;       // saturated_ through the Gaussian (clamped edges)
+  Frame<double> seen_;          // saturated_ through the eye (circular)
+  Frame<double> seen_mean_;     // SSIM window mean of seen_
+  Frame<double> seen_sq_mean_;  // SSIM window mean of seen_²
+};
+
 }  // namespace phosphor::metrics

@@ -41,5 +41,11 @@ Psf nasanen_psf(const ViewingCondition& viewing);
 
 // Circular (wrap-around) 2-D convolution of a single-channel frame with the PSF.
 Frame<float> filter(const Frame<float>& frame, const Psf& psf);
+// The same in double precision (summed in double, stored in double), for figures that
+// subtract two filtered frames: the one implementation behind filter() and the metrics.
+// The PSF must be symmetric in dx, dy (every nasanen_psf is; another is Error(kInvalidInput)):
+// rows ±dy and then columns ±dx are added before weighting, (r+1)² multiplies a pixel.
+Frame<double> filter_exact(const Frame<float>& frame, const Psf& psf);
+Frame<double> filter_exact(const Frame<double>& frame, const Psf& psf);
 
 }  // namespace phosphor::metrics

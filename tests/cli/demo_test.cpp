@@ -12,28 +12,12 @@
 #include "driver/encode.h"
 #include "driver/presets.h"
 #include "io/image_io.h"
+#include "tests/cli/cli_runner.h"
 
 namespace phosphor {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct RunResult {
-  int exit_code;
-  std::string output;  // stdout and stderr together
-};
-
-RunResult run(const std::string& args) {
-  const std::string cmd = std::string(PHOSPHOR_BIN) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return {-1, "popen failed"};
-  std::string out;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
 
 class Cli : public ::testing::Test {
  protected:
@@ -52,7 +36,7 @@ class Cli : public ::testing::Test {
 };
 
 TEST_F(Cli, DemoWritesTheContractFilesAndTheyAgree) {
-  const RunResult r = run("demo --out " + dir_.string());
+  const testing::CommandResult r = testing::run_phosphor("demo --out " + dir_.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* stage : {"shade", "quantize", "encode", "display", "write", "total"}) {
     EXPECT_NE(r.output.find(stage), std::string::npos) << "stage table lacks " << stage;
@@ -113,22 +97,22 @@ TEST_F(Cli, QuantizeAnImageAndRenderASceneFile) {
   for (int y = 0; y < 48; ++y)
     for (int x = 0; x < 64; ++x) img.at(x, y) = static_cast<uint8_t>(x * 4);
   write_png((dir_ / "ramp.png").string(), img);
-  RunResult r = run("quantize " + (dir_ / "ramp.png").string() + " --out " + (dir_ / "q").string());
+  testing::CommandResult r = testing::run_phosphor("quantize " + (dir_ / "ramp.png").string() + " --out " + (dir_ / "q").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(dir_ / "q" / "levels.pgm"));
   EXPECT_FALSE(fs::exists(dir_ / "q" / "intensity.pfm"));
 
   std::ofstream(dir_ / "s.json") << R"({"lights": [{"position": [0, 5, 5]}], "spheres": [{}]})";
-  r = run("render " + (dir_ / "s.json").string() + " --out " + (dir_ / "r").string());
+  r = testing::run_phosphor("render " + (dir_ / "s.json").string() + " --out " + (dir_ / "r").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(dir_ / "r" / "intensity.pfm"));
 }
 
 TEST_F(Cli, ListShowsPresetsAndMethods) {
-  RunResult r = run("list displays");
+  testing::CommandResult r = testing::run_phosphor("list displays");
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_NE(r.output.find("bilevel-640x480"), std::string::npos);
-  r = run("list methods");
+  r = testing::run_phosphor("list methods");
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_NE(r.output.find("ordered2"), std::string::npos);
 }
@@ -152,7 +136,7 @@ TEST_F(Cli, BadInputGivesAClearMessageAndNonZeroExit) {
       {"demo --scale 0", "scale"},
   };
   for (const Case& c : cases) {
-    const RunResult r = run(c.args);
+    const testing::CommandResult r = testing::run_phosphor(c.args);
     EXPECT_NE(r.exit_code, 0) << c.args;
     EXPECT_NE(r.output.find(c.needle), std::string::npos) << c.args << " said: " << r.output;
   }
@@ -163,14 +147,14 @@ TEST_F(Cli, ReadOnlyOutFolderFailsBeforeAnyWork) {
     // root ignores permission bits; a path under a regular file cannot be created either way.
     fs::create_directories(dir_);
     std::ofstream(dir_ / "file") << "x";
-    const RunResult r = run("demo --out " + (dir_ / "file" / "sub").string());
+    const testing::CommandResult r = testing::run_phosphor("demo --out " + (dir_ / "file" / "sub").string());
     EXPECT_NE(r.exit_code, 0);
     EXPECT_NE(r.output.find("--out"), std::string::npos) << r.output;
     return;
   }
   fs::create_directories(dir_ / "ro");
   fs::permissions(dir_ / "ro", fs::perms::owner_read | fs::perms::owner_exec);
-  const RunResult r = run("demo --out " + (dir_ / "ro").string());
+  const testing::CommandResult r = testing::run_phosphor("demo --out " + (dir_ / "ro").string());
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find("not writable"), std::string::npos) << r.output;
 }

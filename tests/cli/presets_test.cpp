@@ -14,22 +14,12 @@
 #include "driver/presets.h"
 #include "io/image_io.h"
 #include "sim/screen.h"
+#include "tests/cli/cli_runner.h"
 
 namespace phosphor {
 namespace {
 
 namespace fs = std::filesystem;
-
-int run_quiet(const std::string& args, std::string* output) {
-  const std::string cmd = std::string(PHOSPHOR_BIN) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return -1;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) output->append(buf.data(), n);
-  const int status = pclose(p);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
 
 class DemoOnPreset : public ::testing::TestWithParam<std::string> {};
 
@@ -37,8 +27,8 @@ TEST_P(DemoOnPreset, WritesACorrectScreenAndLevels) {
   const DisplaySpec& d = find_display_preset(GetParam());
   const fs::path dir = fs::temp_directory_path() / ("phosphor_preset_" + std::to_string(::getpid()) + "_" + d.name);
   fs::remove_all(dir);
-  std::string out;
-  ASSERT_EQ(run_quiet("demo --display " + d.name + " --out " + dir.string(), &out), 0) << out;
+  testing::CommandResult r = testing::run_phosphor("demo --display " + d.name + " --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
 
   // levels.pgm: one level per pixel, maxval L − 1, equal to the device's bytes decoded.
   const RawImage levels = read_pnm((dir / "levels.pgm").string());
@@ -196,13 +186,13 @@ TEST(DemoOnSpecFile, ADisplayFromJson) {
   const fs::path dir = fs::temp_directory_path() / ("phosphor_specfile_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   std::ofstream(dir / "tiny.json") << R"({"name": "tiny-amber", "base": "crt32-640x480", "width": 80, "height": 60, "theme": "amber"})";
-  std::string out;
-  ASSERT_EQ(run_quiet("demo --display " + (dir / "tiny.json").string() + " --out " + (dir / "o").string(), &out), 0) << out;
+  testing::CommandResult r = testing::run_phosphor("demo --display " + (dir / "tiny.json").string() + " --out " + (dir / "o").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(read_pnm((dir / "o" / "levels.pgm").string()).samples.width(), 80);
   std::ofstream(dir / "bad.json") << R"({"base": "crt32-640x480", "grid": {"gamma": "2.5"}})";
-  out.clear();
-  EXPECT_NE(run_quiet("demo --display " + (dir / "bad.json").string() + " --out " + (dir / "o").string(), &out), 0);
-  EXPECT_NE(out.find("bad.json: $.grid.gamma: expected a number"), std::string::npos) << out;
+  r = testing::run_phosphor("demo --display " + (dir / "bad.json").string() + " --out " + (dir / "o").string());
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("bad.json: $.grid.gamma: expected a number"), std::string::npos) << r.output;
   fs::remove_all(dir);
 }
 
@@ -220,8 +210,8 @@ TEST(Play, FramesCarryPersistenceAndGhostingUnderPhysics) {
     write_pgm(p, img, 255);
     args += " " + p;
   }
-  std::string out;
-  ASSERT_EQ(run_quiet("play" + args + " --display crt32-640x480 --physics --out " + (dir / "crt").string(), &out), 0) << out;
+  testing::CommandResult r = testing::run_phosphor("play" + args + " --display crt32-640x480 --physics --out " + (dir / "crt").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* f : {"screen-0001.png", "screen-0002.png", "screen-0003.png", "levels-0003.pgm"}) {
     EXPECT_TRUE(fs::exists(dir / "crt" / f)) << f;
   }
@@ -231,13 +221,13 @@ TEST(Play, FramesCarryPersistenceAndGhostingUnderPhysics) {
   const int sx = 640 / 64, sy = 480 / 48;  // the images are fitted to the display
   const int was_x = 12 * sx, y = 24 * sy, never_x = 60 * sx;
   EXPECT_GT(last.samples.at(was_x, y, 1), last.samples.at(never_x, y, 1)) << "afterglow of frame 1";
-  out.clear();
-  ASSERT_EQ(run_quiet("play" + args + " --display crt32-640x480 --out " + (dir / "plain").string(), &out), 0) << out;
+  r = testing::run_phosphor("play" + args + " --display crt32-640x480 --out " + (dir / "plain").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
   const RawImage plain = read_png((dir / "plain" / "screen-0003.png").string());
   EXPECT_EQ(plain.samples.at(was_x, y, 1), plain.samples.at(never_x, y, 1)) << "no physics: no afterglow";
 
-  out.clear();
-  ASSERT_EQ(run_quiet("play" + args + " --display epd4-800x480 --physics --out " + (dir / "epd").string(), &out), 0) << out;
+  r = testing::run_phosphor("play" + args + " --display epd4-800x480 --physics --out " + (dir / "epd").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
   const RawImage epd = read_png((dir / "epd" / "screen-0003.png").string());
   // Where the square was in frame 2, frame 3's black keeps a ghost (g = 0.02) of its white.
   const int ex = 28 * 800 / 64, ey = 24 * 480 / 48, enever = 60 * 800 / 64;
@@ -247,17 +237,17 @@ TEST(Play, FramesCarryPersistenceAndGhostingUnderPhysics) {
 
 TEST(DemoPhysics, ScreenThroughTheSpotModelAndTheStageIsReported) {
   const fs::path dir = fs::temp_directory_path() / ("phosphor_physics_" + std::to_string(::getpid()));
-  std::string out;
-  ASSERT_EQ(run_quiet("demo --display crt32-640x480 --physics --scale 2 --out " + dir.string(), &out), 0) << out;
-  EXPECT_NE(out.find("Gaussian spot"), std::string::npos) << out;
+  testing::CommandResult r = testing::run_phosphor("demo --display crt32-640x480 --physics --scale 2 --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("Gaussian spot"), std::string::npos) << r.output;
   EXPECT_EQ(read_png((dir / "screen.png").string()).samples.width(), 1280);
   const auto report = nlohmann::json::parse(std::ifstream(dir / "report.json"));
   bool ran = false;
   for (const auto& s : report["stages"]) ran |= s["name"] == "physics" && s["status"] == "run";
   EXPECT_TRUE(ran);
-  out.clear();
-  EXPECT_NE(run_quiet("demo --theme purple --out " + dir.string(), &out), 0);
-  EXPECT_NE(out.find("unknown screen theme 'purple'"), std::string::npos) << out;
+  r = testing::run_phosphor("demo --theme purple --out " + dir.string());
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("unknown screen theme 'purple'"), std::string::npos) << r.output;
   fs::remove_all(dir);
 }
 

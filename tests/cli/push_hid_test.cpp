@@ -13,18 +13,13 @@
 #include "io/image_io.h"
 #include "sim/bridge/umockdev_bridge.h"
 #include "sim/hid/hid_usb_display.h"
-#include "tests/cli/command_run.h"
+#include "tests/cli/cli_runner.h"
 #include "tests/driver/hid/descriptors.h"
 
 namespace phosphor {
 namespace {
 
 namespace fs = std::filesystem;
-
-using testing::CommandRun;
-using testing::run_command;
-
-CommandRun phosphor(const std::string& args) { return run_command(std::string(PHOSPHOR_BIN) + " " + args); }
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
@@ -75,8 +70,8 @@ class PushHid : public ::testing::Test {
   // The levels `phosphor push --to sim:PRESET` shows for `input`.
   Frame<uint16_t> simulated(const std::string& input, const std::string& preset) {
     const fs::path out = dir / ("sim-" + preset);
-    const CommandRun r = phosphor("push " + input + " --to sim:" + preset + " --method ordered2 --out " + out.string());
-    EXPECT_EQ(r.code, 0) << r.out;
+    const testing::CommandResult r = testing::run_phosphor("push " + input + " --to sim:" + preset + " --method ordered2 --out " + out.string());
+    EXPECT_EQ(r.exit_code, 0) << r.output;
     return read_pnm((out / "levels.pgm").string()).samples;
   }
 
@@ -102,10 +97,10 @@ class PushHid : public ::testing::Test {
 void PushHid::expect_bit_identical(const std::string& preset, uint32_t blit_capacity) {
   auto display = plug(preset, blit_capacity);
   const std::string in = (dir / "in.pgm").string();
-  const CommandRun r = phosphor("push " + in + " --to hid --display " + preset + " --method ordered2");
-  ASSERT_EQ(r.code, 0) << r.out;
-  EXPECT_TRUE(contains(r.out, "push: hid:1-2:1.0")) << r.out;
-  EXPECT_TRUE(contains(r.out, "frame 1/1  delivered 1")) << r.out;
+  const testing::CommandResult r = testing::run_phosphor("push " + in + " --to hid --display " + preset + " --method ordered2");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "push: hid:1-2:1.0")) << r.output;
+  EXPECT_TRUE(contains(r.output, "frame 1/1  delivered 1")) << r.output;
   EXPECT_EQ(differing(*display, simulated(in, preset)), 0u);
   std::lock_guard lock(bridge.device_mutex());
   EXPECT_GT(display->device().blits(), 0u);
@@ -119,20 +114,20 @@ TEST_F(PushHid, NamedPathReachesThatDisplay) {
   plug_keyboard();                         // 1-2:1.0
   auto display = plug("ssd1306-128x64");  // 1-3:1.0
   const std::string in = (dir / "in.pgm").string();
-  const CommandRun r = phosphor("push " + in + " --to hid:1-3:1.0 --display ssd1306-128x64");
-  ASSERT_EQ(r.code, 0) << r.out;
-  EXPECT_TRUE(contains(r.out, "push: hid:1-3:1.0, 128x64, 2 levels")) << r.out;
+  const testing::CommandResult r = testing::run_phosphor("push " + in + " --to hid:1-3:1.0 --display ssd1306-128x64");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "push: hid:1-3:1.0, 128x64, 2 levels")) << r.output;
   EXPECT_EQ(differing(*display, simulated(in, "ssd1306-128x64")), 0u);
 }
 
 TEST_F(PushHid, SequenceAtAFrameRateReportsProgress) {
   auto display = plug("ssd1306-128x64");
   const std::string a = (dir / "in.pgm").string(), b = (dir / "inverted.pgm").string();
-  const CommandRun r = phosphor("push " + a + " " + b + " --to hid --display ssd1306-128x64 --fps 50 --repeat 3");
-  ASSERT_EQ(r.code, 0) << r.out;
-  EXPECT_TRUE(contains(r.out, "frame 6/6")) << r.out;
-  EXPECT_TRUE(contains(r.out, "failed 0")) << r.out;
-  EXPECT_TRUE(contains(r.out, " fps")) << r.out;
+  const testing::CommandResult r = testing::run_phosphor("push " + a + " " + b + " --to hid --display ssd1306-128x64 --fps 50 --repeat 3");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "frame 6/6")) << r.output;
+  EXPECT_TRUE(contains(r.output, "failed 0")) << r.output;
+  EXPECT_TRUE(contains(r.output, " fps")) << r.output;
   // Every frame differs from the one before, so each was delivered or coalesced into a
   // later one; the last one is on the display.
   EXPECT_EQ(differing(*display, simulated(b, "ssd1306-128x64")), 0u);
@@ -141,51 +136,51 @@ TEST_F(PushHid, SequenceAtAFrameRateReportsProgress) {
 TEST_F(PushHid, ListDevicesShowsBitmappedDisplaysAndOtherHidInterfaces) {
   plug("epd4-800x480", 4096);  // 1-2:1.0
   plug_keyboard();              // 1-3:1.0
-  const CommandRun r = phosphor("list devices");
-  ASSERT_EQ(r.code, 0) << r.out;
-  EXPECT_TRUE(contains(r.out, "hid   1-2:1.0 1209:0005  \"phosphor simulated HID bitmapped display\"  HID bitmapped "
+  const testing::CommandResult r = testing::run_phosphor("list devices");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "hid   1-2:1.0 1209:0005  \"phosphor simulated HID bitmapped display\"  HID bitmapped "
                               "display 800x480, 2 bpp, 4096 B per blit, brightness  --to hid:1-2:1.0"))
-      << r.out;
-  EXPECT_TRUE(contains(r.out, "hid   1-3:1.0 1209:0006  \"phosphor simulated HID bitmapped display\"  not a bitmapped "
+      << r.output;
+  EXPECT_TRUE(contains(r.output, "hid   1-3:1.0 1209:0006  \"phosphor simulated HID bitmapped display\"  not a bitmapped "
                               "display"))
-      << r.out;
+      << r.output;
 }
 
 TEST_F(PushHid, NoHidDeviceIsANamedErrorWithNonZeroExit) {
-  const CommandRun r = phosphor("push " + (dir / "in.pgm").string() + " --to hid");
-  EXPECT_NE(r.code, 0);
-  EXPECT_TRUE(contains(r.out, "PHOSPHOR_ERROR_NOT_FOUND")) << r.out;
-  EXPECT_TRUE(contains(r.out, "no HID Auxiliary Display found (no HID interfaces at all)")) << r.out;
-  EXPECT_TRUE(contains(r.out, "phosphor list devices")) << r.out;
+  const testing::CommandResult r = testing::run_phosphor("push " + (dir / "in.pgm").string() + " --to hid");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_TRUE(contains(r.output, "PHOSPHOR_ERROR_NOT_FOUND")) << r.output;
+  EXPECT_TRUE(contains(r.output, "no HID Auxiliary Display found (no HID interfaces at all)")) << r.output;
+  EXPECT_TRUE(contains(r.output, "phosphor list devices")) << r.output;
 }
 
 TEST_F(PushHid, OnlyOtherHidDevicesIsANamedErrorSayingWhatWasPassedOver) {
   plug_keyboard();
-  const CommandRun r = phosphor("push " + (dir / "in.pgm").string() + " --to hid");
-  EXPECT_NE(r.code, 0);
-  EXPECT_TRUE(contains(r.out, "PHOSPHOR_ERROR_NOT_FOUND")) << r.out;
-  EXPECT_TRUE(contains(r.out, "1-2:1.0 is not a bitmapped display")) << r.out;
+  const testing::CommandResult r = testing::run_phosphor("push " + (dir / "in.pgm").string() + " --to hid");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_TRUE(contains(r.output, "PHOSPHOR_ERROR_NOT_FOUND")) << r.output;
+  EXPECT_TRUE(contains(r.output, "1-2:1.0 is not a bitmapped display")) << r.output;
 }
 
 TEST_F(PushHid, PathOfSomethingElseIsRefused) {
   plug_keyboard();
-  const CommandRun wrong = phosphor("push " + (dir / "in.pgm").string() + " --to hid:1-2:1.0");
-  EXPECT_NE(wrong.code, 0);
-  EXPECT_TRUE(contains(wrong.out, "PHOSPHOR_ERROR_UNSUPPORTED")) << wrong.out;
-  EXPECT_TRUE(contains(wrong.out, "HID device 1-2:1.0")) << wrong.out;
-  EXPECT_TRUE(contains(wrong.out, "bitmapped displays only")) << wrong.out;
+  const testing::CommandResult wrong = testing::run_phosphor("push " + (dir / "in.pgm").string() + " --to hid:1-2:1.0");
+  EXPECT_NE(wrong.exit_code, 0);
+  EXPECT_TRUE(contains(wrong.output, "PHOSPHOR_ERROR_UNSUPPORTED")) << wrong.output;
+  EXPECT_TRUE(contains(wrong.output, "HID device 1-2:1.0")) << wrong.output;
+  EXPECT_TRUE(contains(wrong.output, "bitmapped displays only")) << wrong.output;
 
-  const CommandRun missing = phosphor("push " + (dir / "in.pgm").string() + " --to hid:1-9:1.0");
-  EXPECT_NE(missing.code, 0);
-  EXPECT_TRUE(contains(missing.out, "PHOSPHOR_ERROR_NOT_FOUND")) << missing.out;
-  EXPECT_TRUE(contains(missing.out, "no HID interface at path '1-9:1.0'")) << missing.out;
+  const testing::CommandResult missing = testing::run_phosphor("push " + (dir / "in.pgm").string() + " --to hid:1-9:1.0");
+  EXPECT_NE(missing.exit_code, 0);
+  EXPECT_TRUE(contains(missing.output, "PHOSPHOR_ERROR_NOT_FOUND")) << missing.output;
+  EXPECT_TRUE(contains(missing.output, "no HID interface at path '1-9:1.0'")) << missing.output;
 }
 
 TEST_F(PushHid, DisplayOfTheWrongSizeIsRefusedWithTheFix) {
   plug("ssd1306-128x64");
-  const CommandRun r = phosphor("push " + (dir / "in.pgm").string() + " --to hid --display epd4-800x480");
-  EXPECT_NE(r.code, 0);
-  EXPECT_TRUE(contains(r.out, "the device is 128x64 but display 'epd4-800x480' is 800x480")) << r.out;
+  const testing::CommandResult r = testing::run_phosphor("push " + (dir / "in.pgm").string() + " --to hid --display epd4-800x480");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_TRUE(contains(r.output, "the device is 128x64 but display 'epd4-800x480' is 800x480")) << r.output;
 }
 
 // Without phosphor's udev rule a user cannot open /dev/bus/usb/*: phosphor says so and
@@ -204,9 +199,9 @@ TEST_F(PushHid, PermissionDeniedNamesTheUdevRule) {
   for (const std::string to : {"hid", "hid:1-2:1.0"}) {
     const CommandRun r = run_command("setpriv --reuid=65534 --regid=65534 --clear-groups " + std::string(PHOSPHOR_BIN) +
                              " push " + (dir / "in.pgm").string() + " --to " + to);
-    EXPECT_NE(r.code, 0) << to;
-    EXPECT_TRUE(contains(r.out, "PHOSPHOR_ERROR_ACCESS")) << to << ": " << r.out;
-    EXPECT_TRUE(contains(r.out, "udev/70-phosphor.rules")) << to << ": " << r.out;
+    EXPECT_NE(r.exit_code, 0) << to;
+    EXPECT_TRUE(contains(r.output, "PHOSPHOR_ERROR_ACCESS")) << to << ": " << r.output;
+    EXPECT_TRUE(contains(r.output, "udev/70-phosphor.rules")) << to << ": " << r.output;
   }
 }
 

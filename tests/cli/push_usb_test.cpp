@@ -11,17 +11,13 @@
 #include "driver/presets.h"
 #include "io/image_io.h"
 #include "sim/bridge/umockdev_bridge.h"
-#include "tests/cli/command_run.h"
 #include "sim/gud/gud_display.h"
+#include "tests/cli/cli_runner.h"
 
 namespace phosphor {
 namespace {
 
 namespace fs = std::filesystem;
-
-using testing::CommandRun;
-
-CommandRun phosphor(const std::string& args) { return testing::run_command(std::string(PHOSPHOR_BIN) + " " + args); }
 
 class PushUsb : public ::testing::Test {
  protected:
@@ -52,13 +48,13 @@ class PushUsb : public ::testing::Test {
 TEST_F(PushUsb, PushedFrameReachesTheUsbDisplayBitIdenticalToTheSimulatedTarget) {
   auto device = plug("epd4-800x480");
   const std::string in = (dir / "in.pgm").string();
-  const CommandRun usb = phosphor("push " + in + " --to usb --display epd4-800x480 --method ordered2");
-  ASSERT_EQ(usb.code, 0) << usb.out;
-  EXPECT_NE(usb.out.find("push: usb:1d50:614d, 800x480, 4 levels"), std::string::npos) << usb.out;
-  EXPECT_NE(usb.out.find("frame 1/1  delivered 1"), std::string::npos) << usb.out;
+  const testing::CommandResult usb = testing::run_phosphor("push " + in + " --to usb --display epd4-800x480 --method ordered2");
+  ASSERT_EQ(usb.exit_code, 0) << usb.output;
+  EXPECT_NE(usb.output.find("push: usb:1d50:614d, 800x480, 4 levels"), std::string::npos) << usb.output;
+  EXPECT_NE(usb.output.find("frame 1/1  delivered 1"), std::string::npos) << usb.output;
 
-  const CommandRun sim = phosphor("push " + in + " --to sim:epd4-800x480 --method ordered2 --out " + (dir / "sim").string());
-  ASSERT_EQ(sim.code, 0) << sim.out;
+  const testing::CommandResult sim = testing::run_phosphor("push " + in + " --to sim:epd4-800x480 --method ordered2 --out " + (dir / "sim").string());
+  ASSERT_EQ(sim.exit_code, 0) << sim.output;
   const Frame<uint16_t> expected = read_pnm((dir / "sim" / "levels.pgm").string()).samples;
   std::lock_guard lock(bridge.device_mutex());
   const LevelFrame& got = device->display().levels();
@@ -78,42 +74,42 @@ TEST_F(PushUsb, PushedFrameReachesTheUsbDisplayBitIdenticalToTheSimulatedTarget)
 TEST_F(PushUsb, SequenceAtAFrameRateReportsProgress) {
   plug("ssd1306-128x64");
   const std::string in = (dir / "in.pgm").string();
-  const CommandRun r = phosphor("push " + in + " " + in + " --to usb:1d50:614d --fps 50 --repeat 3");
-  ASSERT_EQ(r.code, 0) << r.out;
-  EXPECT_NE(r.out.find("frame 6/6"), std::string::npos) << r.out;
+  const testing::CommandResult r = testing::run_phosphor("push " + in + " " + in + " --to usb:1d50:614d --fps 50 --repeat 3");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("frame 6/6"), std::string::npos) << r.output;
   // The same picture six times: one delivery; the other five are either unchanged or, on a slow
   // machine (sanitizers, load), coalesced into a later frame while one is in flight. Which of the
   // two is timing; that none is delivered again or lost is the property.
   std::smatch m;
   const std::regex counts(R"(frame 6/6\s+delivered (\d+)\s+unchanged (\d+)\s+coalesced (\d+)\s+failed (\d+))");
-  ASSERT_TRUE(std::regex_search(r.out, m, counts)) << r.out;
-  EXPECT_EQ(std::stoi(m[1]), 1) << r.out;
-  EXPECT_EQ(std::stoi(m[2]) + std::stoi(m[3]), 5) << r.out;
-  EXPECT_EQ(std::stoi(m[4]), 0) << r.out;
+  ASSERT_TRUE(std::regex_search(r.output, m, counts)) << r.output;
+  EXPECT_EQ(std::stoi(m[1]), 1) << r.output;
+  EXPECT_EQ(std::stoi(m[2]) + std::stoi(m[3]), 5) << r.output;
+  EXPECT_EQ(std::stoi(m[4]), 0) << r.output;
 }
 
 TEST_F(PushUsb, ListDevicesShowsTheDisplayAndHowToReachIt) {
   plug("crt256-1024x768");
-  const CommandRun r = phosphor("list devices");
-  ASSERT_EQ(r.code, 0) << r.out;
-  EXPECT_NE(r.out.find("usb   001:002 1d50:614d  \"phosphor phosphor GUD crt256-1024x768\""), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("GUD display 1024x768 R8, buffer 786432 B  --to usb:1d50:614d"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("--to sim:epd4-800x480"), std::string::npos) << r.out;
+  const testing::CommandResult r = testing::run_phosphor("list devices");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("usb   001:002 1d50:614d  \"phosphor phosphor GUD crt256-1024x768\""), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("GUD display 1024x768 R8, buffer 786432 B  --to usb:1d50:614d"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--to sim:epd4-800x480"), std::string::npos) << r.output;
 }
 
 TEST_F(PushUsb, NoMatchingDeviceIsANamedErrorWithNonZeroExit) {
   plug("ssd1306-128x64");
-  const CommandRun r = phosphor("push " + (dir / "in.pgm").string() + " --to usb:1209:0001");
-  EXPECT_NE(r.code, 0);
-  EXPECT_NE(r.out.find("PHOSPHOR_ERROR_NOT_FOUND"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("phosphor list devices"), std::string::npos) << r.out;
+  const testing::CommandResult r = testing::run_phosphor("push " + (dir / "in.pgm").string() + " --to usb:1209:0001");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("PHOSPHOR_ERROR_NOT_FOUND"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("phosphor list devices"), std::string::npos) << r.output;
 }
 
 TEST_F(PushUsb, DisplayOfTheWrongSizeIsRefusedWithTheFix) {
   plug("ssd1306-128x64");
-  const CommandRun r = phosphor("push " + (dir / "in.pgm").string() + " --to usb --display epd4-800x480");
-  EXPECT_NE(r.code, 0);
-  EXPECT_NE(r.out.find("the device's mode is 128x64"), std::string::npos) << r.out;
+  const testing::CommandResult r = testing::run_phosphor("push " + (dir / "in.pgm").string() + " --to usb --display epd4-800x480");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("the device's mode is 128x64"), std::string::npos) << r.output;
 }
 
 }  // namespace

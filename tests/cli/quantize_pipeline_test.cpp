@@ -12,6 +12,7 @@
 
 #include "driver/presets.h"
 #include "io/image_io.h"
+#include "tests/cli/cli_runner.h"
 #include "tools/phosphor/pipeline.h"
 
 namespace phosphor::cli {
@@ -84,26 +85,10 @@ TEST_F(QuantizePipeline, EveryMethodRunsOnEveryPreset) {
   }
 }
 
-struct RunResult {
-  int exit_code;
-  std::string output;
-};
-
-RunResult run(const std::string& args) {
-  const std::string cmd = std::string(PHOSPHOR_BIN) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return {-1, "popen failed"};
-  std::string out;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
 
 TEST_F(QuantizePipeline, SizeFlagQuantizesAtTheImagesOwnSizeAndReportsEveryFigure) {
   const std::string out = (dir_ / "q").string();
-  const RunResult r = run("quantize " + image_ + " --display epd4-800x480 --method fs --size 40x24 --out " + out);
+  const testing::CommandResult r = testing::run_phosphor("quantize " + image_ + " --display epd4-800x480 --method fs --size 40x24 --out " + out);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("decoded to linear light"), std::string::npos) << r.output;
   const RawImage levels = read_pnm(out + "/levels.pgm");
@@ -120,7 +105,7 @@ TEST_F(QuantizePipeline, SizeFlagQuantizesAtTheImagesOwnSizeAndReportsEveryFigur
   EXPECT_EQ(names, (std::vector<std::string>{"hvs_psnr_db", "gaussian_psnr_db", "tone_bias", "ssim_hvs"}));
 
   // Without --size the image is fitted to the preset, and the stage says so.
-  const RunResult fitted = run("quantize " + image_ + " --method bayer8 --out " + out);
+  const testing::CommandResult fitted = testing::run_phosphor("quantize " + image_ + " --method bayer8 --out " + out);
   ASSERT_EQ(fitted.exit_code, 0) << fitted.output;
   EXPECT_NE(fitted.output.find("fitted"), std::string::npos) << fitted.output;
 
@@ -143,7 +128,7 @@ TEST_F(QuantizePipeline, SizeFlagQuantizesAtTheImagesOwnSizeAndReportsEveryFigur
   EXPECT_EQ(colour_names[11], "ssim_hvs_b");
 
   for (const char* bad : {"0x10", "40", "40x24x3", "axb", "99999x10"}) {
-    const RunResult e = run("quantize " + image_ + " --size " + bad + " --out " + out);
+    const testing::CommandResult e = testing::run_phosphor("quantize " + image_ + " --size " + bad + " --out " + out);
     EXPECT_NE(e.exit_code, 0) << bad;
     EXPECT_NE(e.output.find("--size"), std::string::npos) << e.output;
   }

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "driver/presets.h"
@@ -124,16 +126,99 @@ TEST(ReportRun, MeasuresEveryRegisteredMethodOnTheDemoScene) {
   o.repeats = 2;
   o.progress = false;
   const ReportResult r = run_report(in, o);
-  ASSERT_EQ(r.rows.size(), quantize::methods().size());
+  // One row per method, and one per value of the knob a method honours (DBS passes).
+  size_t expected = 0, dbs_rows = 0;
+  for (const quantize::Method& m : quantize::methods()) {
+    size_t rows = 1;
+    for (const Knob& k : quality_knobs()) {
+      if (k.stage == "quantize" && !m.knob.empty() && k.name == m.knob) rows = k.values.size();
+    }
+    expected += rows;
+  }
+  ASSERT_EQ(r.rows.size(), expected);
   size_t on_front = 0;
   for (const Row& row : r.rows) {
+    EXPECT_EQ(row.variant.stage, "quantize");
     EXPECT_EQ(row.timing.milliseconds.size(), 2u);
     EXPECT_GT(row.timing.median_ms, 0.0);
-    EXPECT_EQ(row.figures.size(), quantizer_metrics().size());
+    ASSERT_EQ(row.figures.size(), quantizer_metrics().size());
+    for (size_t i = 0; i < row.figures.size(); ++i) {
+      EXPECT_EQ(row.figures[i].name, quantizer_metrics()[i].name);
+      EXPECT_FALSE(std::isnan(row.figures[i].value)) << row.variant.label() << " " << row.figures[i].name;
+    }
+    EXPECT_NE(row.figures[1].viewing_condition.find("S = 3000"), std::string::npos);  // HVS-PSNR declares S
+    if (!row.variant.settings.empty() && row.variant.settings[0].name == "dbs_passes") ++dbs_rows;
     on_front += row.pareto;
   }
+  EXPECT_EQ(dbs_rows, 4u);
   EXPECT_GE(on_front, 1u);
   EXPECT_EQ(r.preparation.front().name, "shade");
+  // The demo scene has one point light without shadows: both shading knobs say why they are not measured.
+  size_t shade_skips = 0;
+  for (const Skipped& s : r.skipped) shade_skips += s.what.rfind("shade ", 0) == 0 && s.why.find("the scene has no") == 0;
+  EXPECT_EQ(shade_skips, 2u);
+}
+
+TEST(ReportRun, ShadingKnobsAreMeasuredAgainstAConvergedRenderOfTheSameScene) {
+  shade::Scene scene = shade::default_scene();
+  scene.spheres[0].triangles = 320;  // small: the reference builds shadow volumes per light sample
+  shade::Light area;
+  area.kind = shade::Light::Kind::kRectangle;
+  area.position = {-1.5, 3.0, 1.5};
+  area.edge_u = {1.2, 0.0, 0.0};
+  area.edge_v = {0.0, 0.0, 1.2};
+  area.intensity = shade::Rgb{2.0};
+  area.shadow = shade::ShadowKind::kPolyhedra;
+  shade::Light sun;
+  sun.kind = shade::Light::Kind::kDirectional;
+  sun.direction = {-0.4, -1.0, -0.3};
+  sun.intensity = shade::Rgb{0.6};
+  sun.shadow = shade::ShadowKind::kMap;
+  scene.lights = {area, sun};
+  PipelineInput in;
+  in.scene = scene;
+  in.source_name = "area and sun";
+  ReportOptions o;
+  o.display = find_display_preset(kDefaultDisplay);
+  o.display.width = 40;
+  o.display.height = 32;
+  o.repeats = 2;
+  o.progress = false;
+  const ReportResult r = run_report(in, o);
+  std::map<std::string, std::vector<const Row*>> by_knob;
+  for (const Row& row : r.rows) {
+    if (row.variant.stage != "shade") continue;
+    ASSERT_EQ(row.variant.settings.size(), 1u);
+    by_knob[row.variant.settings[0].name].push_back(&row);
+    ASSERT_EQ(row.figures.size(), 2u);
+    EXPECT_EQ(row.figures[0].name, kShadeFigure);
+    EXPECT_EQ(row.figures[1].name, "shade_rmse");
+    EXPECT_NE(row.figures[0].viewing_condition.find("linear light"), std::string::npos);
+    EXPECT_NE(row.figures[0].viewing_condition.find("rendered with " + row.variant.settings[0].name + "="),
+              std::string::npos)
+        << row.figures[0].viewing_condition;
+    EXPECT_EQ(row.timing.milliseconds.size(), 2u);
+    EXPECT_EQ(row.note, "output identical across runs");
+  }
+  ASSERT_EQ(by_knob.size(), 2u);
+  for (const auto& [name, rows] : by_knob) {
+    ASSERT_EQ(rows.size(), 4u) << name;
+    // More samples / texels: closer to the converged render.
+    EXPECT_LT(rows.back()->figures[1].value, rows.front()->figures[1].value) << name;
+    EXPECT_GT(rows.front()->figures[1].value, 0.0) << name;
+    size_t front = 0;
+    for (const Row* row : rows) front += row->pareto;
+    EXPECT_GE(front, 1u) << name;
+  }
+  size_t references = 0;
+  for (const StageRecord& p : r.preparation) references += p.name.rfind("shade reference ", 0) == 0;
+  EXPECT_EQ(references, 2u);
+  // The SVG draws the shading settings in their own panel, each knob as a curve.
+  const std::string svg = to_svg(r);
+  EXPECT_NE(svg.find("Shading settings"), std::string::npos);
+  EXPECT_NE(svg.find(">render light_samples=64<"), std::string::npos);
+  EXPECT_NE(svg.find("<title>render shadow_map_size</title>"), std::string::npos);
+  EXPECT_NE(svg.find("<title>dbs dbs_passes</title>"), std::string::npos);
 }
 
 TEST(ReportRun, UnknownMethodOrFigureIsAClearError) {

@@ -9,35 +9,17 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "host/quantize/quantizer.h"
 #include "io/image_io.h"
+#include "tests/cli/cli_runner.h"
 
 namespace phosphor {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct RunResult {
-  int exit_code;
-  std::string out;  // stdout
-  std::string err;  // stderr
-};
-
-RunResult run(const std::string& args, const fs::path& err_file) {
-  const std::string cmd = std::string(PHOSPHOR_BIN) + " " + args + " 2>" + err_file.string();
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return {-1, "popen failed", ""};
-  std::string out;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
-  const int status = pclose(p);
-  std::stringstream err;
-  err << std::ifstream(err_file).rdbuf();
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out, err.str()};
-}
 
 class ReportCli : public ::testing::Test {
  protected:
@@ -49,7 +31,9 @@ class ReportCli : public ::testing::Test {
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
-  RunResult phosphor(const std::string& args) { return run(args, dir_ / "stderr.txt"); }
+  testing::CommandResult phosphor(const std::string& args) {
+    return testing::run_phosphor(args, (dir_ / "stderr.txt").string());
+  }
   fs::path dir_;
 };
 
@@ -77,12 +61,15 @@ void expect_consistent_report(const fs::path& out) {
 }
 
 TEST_F(ReportCli, DemoSceneWritesCsvJsonSvgAndShowsProgress) {
-  const RunResult r = phosphor("report --repeats 2 --out " + (dir_ / "o").string());
-  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
-  EXPECT_NE(r.err.find("100%"), std::string::npos) << "progress bar on stderr: " << r.err;
+  const testing::CommandResult r = phosphor("report --repeats 2 --out " + (dir_ / "o").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output << r.error;
+  EXPECT_NE(r.error.find("100%"), std::string::npos) << "progress bar on stderr: " << r.error;
   expect_consistent_report(dir_ / "o");
   const auto j = nlohmann::json::parse(std::ifstream(dir_ / "o" / "report.json"));
-  EXPECT_EQ(j["rows"].size(), quantize::methods().size());
+  EXPECT_GT(j["rows"].size(), quantize::methods().size());  // DBS once per dbs_passes value
+  std::set<std::string> figures;
+  for (const auto& e : j["rows"][0]["errors"]) figures.insert(e["name"].get<std::string>());
+  EXPECT_EQ(figures, (std::set<std::string>{"gaussian_psnr_db", "hvs_psnr_db", "ssim_hvs", "tone_bias"}));
   EXPECT_EQ(j["preparation"][0]["name"], "shade");
   EXPECT_FALSE(j["skipped"].empty()) << "report.json says what was left out";
 }
@@ -92,10 +79,10 @@ TEST_F(ReportCli, ImageInputAndQuietRun) {
   for (int y = 0; y < 48; ++y)
     for (int x = 0; x < 64; ++x) img.at(x, y) = static_cast<uint8_t>(x * 4);
   write_png((dir_ / "ramp.png").string(), img);
-  const RunResult r = phosphor("report " + (dir_ / "ramp.png").string() +
+  const testing::CommandResult r = phosphor("report " + (dir_ / "ramp.png").string() +
                                " --repeats 1 --quiet --out " + (dir_ / "o").string());
-  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
-  EXPECT_EQ(r.err, "");
+  ASSERT_EQ(r.exit_code, 0) << r.output << r.error;
+  EXPECT_EQ(r.error, "");
   expect_consistent_report(dir_ / "o");
   const auto j = nlohmann::json::parse(std::ifstream(dir_ / "o" / "report.json"));
   EXPECT_EQ(j["preparation"][0]["name"], "load");
@@ -115,9 +102,9 @@ TEST_F(ReportCli, BadInputIsAClearError) {
       {"report --out /proc/phosphor-cannot-write", "--out"},
   };
   for (const Case& c : cases) {
-    const RunResult r = phosphor(c.args + " --quiet");
+    const testing::CommandResult r = phosphor(c.args + " --quiet");
     EXPECT_NE(r.exit_code, 0) << c.args;
-    EXPECT_NE((r.out + r.err).find(c.needle), std::string::npos) << c.args << " said: " << r.out << r.err;
+    EXPECT_NE((r.output + r.error).find(c.needle), std::string::npos) << c.args << " said: " << r.output << r.error;
   }
 }
 

@@ -9,21 +9,12 @@
 #include <sys/wait.h>
 
 #include "io/image_io.h"
+#include "tests/cli/cli_runner.h"
 
 namespace phosphor {
 namespace {
 
 namespace fs = std::filesystem;
-
-int run(const std::string& cmd, std::string* output) {
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  if (!p) return -1;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) output->append(buf.data(), n);
-  const int status = pclose(p);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
 
 // SDL keeps a D-Bus connection and the X11 libraries it dlopen()s hold small allocations
 // that are never freed (libdbus-1 and unloaded modules, not phosphor's memory), so the
@@ -47,14 +38,13 @@ TEST(View, TheWindowShowsWhatPlayWrites) {
     images += " " + p;
   }
   const std::string display = " --display " + std::string(PHOSPHOR_SOURCE) + "/docs/displays/crt32-small.json";
-  std::string out;
-  ASSERT_EQ(run(std::string(PHOSPHOR_BIN) + " play" + images + display + " --physics --scale 3 --out " +
-                    (dir / "play").string(), &out), 0) << out;
-  out.clear();
-  ASSERT_EQ(run("env " + sdl_child_env() + XVFB_RUN + " -a " + PHOSPHOR_BIN + " view" + images + display +
-                    " --physics --scale 3 --frames 3 --fps 100 --screenshot " + (dir / "shot.png").string(), &out), 0)
-      << out;
-  EXPECT_NE(out.find("press Esc or q"), std::string::npos) << out;
+  testing::CommandResult r = testing::run_phosphor("play" + images + display + " --physics --scale 3 --out " +
+                                                   (dir / "play").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = testing::run_command("env " + sdl_child_env() + XVFB_RUN + " -a " + PHOSPHOR_BIN + " view" + images + display +
+                           " --physics --scale 3 --frames 3 --fps 100 --screenshot " + (dir / "shot.png").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("press Esc or q"), std::string::npos) << r.output;
   const RawImage shot = read_png((dir / "shot.png").string());
   const RawImage want = read_png((dir / "play" / "screen-0003.png").string());
   ASSERT_EQ(shot.samples.width(), want.samples.width());
@@ -64,11 +54,11 @@ TEST(View, TheWindowShowsWhatPlayWrites) {
 }
 
 TEST(View, WithoutAnXServerItFailsClearly) {
-  std::string out;
-  const int rc = run("env -u DISPLAY -u WAYLAND_DISPLAY " + sdl_child_env() + "SDL_VIDEODRIVER=x11 " + std::string(PHOSPHOR_BIN) +
-                         " view --display ssd1306-128x64 --frames 1", &out);
-  EXPECT_NE(rc, 0);
-  EXPECT_NE(out.find("graphical session"), std::string::npos) << out;
+  const testing::CommandResult r = testing::run_command("env -u DISPLAY -u WAYLAND_DISPLAY " + sdl_child_env() +
+                                                       "SDL_VIDEODRIVER=x11 " + std::string(PHOSPHOR_BIN) +
+                                                       " view --display ssd1306-128x64 --frames 1");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("graphical session"), std::string::npos) << r.output;
 }
 
 }  // namespace

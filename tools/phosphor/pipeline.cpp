@@ -8,11 +8,11 @@
 
 #include "driver/encode.h"
 #include "driver/error.h"
-#include "io/display_spec_json.h"
 #include "io/image_io.h"
 #include "host/shade/renderer.h"
 #include "sim/display_model.h"
 #include "sim/screen_sequence.h"
+#include "tools/phosphor/run_files.h"
 
 namespace phosphor::cli {
 
@@ -40,56 +40,14 @@ void skipped(std::vector<StageRecord>& log, std::string name, std::string why) {
   log.push_back({std::move(name), false, 0.0, std::move(why)});
 }
 
-void prepare_out_dir(const std::string& dir) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) {
-    throw Error(ErrorCode::kIo, "--out " + dir + ": cannot create the output folder (" +
-                                    (ec ? ec.message() : "not a folder") +
-                                    "); choose a writable folder with --out DIR");
-  }
-  // Probe before any work so a read-only folder fails fast, losing nothing.
-  const fs::path probe = fs::path(dir) / ".phosphor-write-test";
-  {
-    std::ofstream f(probe);
-    if (!f) {
-      throw Error(ErrorCode::kIo, "--out " + dir +
-                                      ": the folder is not writable; choose a writable folder with --out DIR");
-    }
-  }
-  fs::remove(probe, ec);
-}
-
-nlohmann::json figure_json(const metrics::Figure& f) {
-  nlohmann::json j;
-  j["name"] = f.name;
-  if (std::isfinite(f.value)) j["value"] = f.value;
-  else j["value"] = f.value > 0 ? "inf" : "-inf";
-  j["viewing_condition"] = f.viewing_condition;
-  return j;
-}
-
 void write_report(const std::string& path, const PipelineInput& in, const PipelineOptions& o,
                   const PipelineResult& r) {
   nlohmann::json j;
-  const DisplaySpec& d = o.display;
-  j["display"] = {{"name", d.name},
-                  {"width", d.width},
-                  {"height", d.height},
-                  {"levels", d.level_count()},
-                  {"storage", to_string(d.storage)},
-                  {"spacing", to_string(d.levels.spacing())},
-                  {"bits_per_pixel", d.layout.bits_per_pixel},
-                  {"bit_order", to_string(d.layout.bit_order)},
-                  {"memory_order", to_string(d.layout.order)},
-                  {"level_intensity", d.levels.intensities()},
-                  {"spec", display_spec_to_json(d)}};
+  j["display"] = display_json(o.display);
   j["method"] = o.method;
   j["seed"] = o.quantize.seed;
   j["source"] = in.source_name;
-  j["input"] = {{"pixels_below_min_intensity", r.input_stats.below_min},
-                {"pixels_above_max_intensity", r.input_stats.above_max},
-                {"out_of_range_policy", "saturated to [I_0, I_{L-1}] and counted"}};
+  j["input"] = input_stats_json(r.input_stats);
   for (const auto& s : r.stages) {
     j["stages"].push_back({{"name", s.name},
                            {"status", s.ran ? "run" : "skipped"},
@@ -98,9 +56,7 @@ void write_report(const std::string& path, const PipelineInput& in, const Pipeli
   }
   j["errors"] = nlohmann::json::array();
   for (const auto& f : r.figures) j["errors"].push_back(figure_json(f));
-  std::ofstream out(path);
-  out << j.dump(2) << "\n";
-  if (!out) throw Error(ErrorCode::kIo, path + ": write failed");
+  write_text_file(path, j.dump(2) + "\n");
 }
 
 // A grey image shown on a colour display: the same light in r, g and b.

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "driver/error.h"
+#include "tools/phosphor/run_files.h"
 
 namespace phosphor::cli::report {
 
@@ -91,7 +92,7 @@ std::string to_csv(const ReportResult& r) {
   out << ",time_median_ms,time_min_ms,time_max_ms,time_mad_ms,runs,mpx_per_s,threads,pareto\n";
   for (const Row& row : r.rows) {
     out << row.variant.stage << "," << csv_field(row.variant.method) << ","
-        << csv_field(settings_text(row.variant)) << "," << row.levels << "," << r.width << ","
+        << csv_field(settings_text(row.variant)) << "," << (row.levels > 0 ? std::to_string(row.levels) : "") << "," << r.width << ","
         << r.height;
     for (const auto& col : cols) {
       const metrics::Figure* f = find_figure(row, col.first);
@@ -107,25 +108,11 @@ std::string to_csv(const ReportResult& r) {
 
 std::string to_json(const ReportResult& r) {
   using nlohmann::json;
-  auto value = [](double v) -> json {
-    if (std::isfinite(v)) return v;
-    return std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
-  };
-  const DisplaySpec& d = r.display;
   json j;
-  j["display"] = {{"name", d.name},
-                  {"width", d.width},
-                  {"height", d.height},
-                  {"levels", d.level_count()},
-                  {"storage", to_string(d.storage)},
-                  {"spacing", to_string(d.levels.spacing())},
-                  {"bits_per_pixel", d.layout.bits_per_pixel},
-                  {"level_intensity", d.levels.intensities()}};
+  j["display"] = display_json(r.display);
   j["source"] = r.source;
   j["frame"] = {{"width", r.width}, {"height", r.height}};
-  j["input"] = {{"pixels_below_min_intensity", r.input_stats.below_min},
-                {"pixels_above_max_intensity", r.input_stats.above_max},
-                {"out_of_range_policy", "saturated to [I_0, I_{L-1}] and counted"}};
+  j["input"] = input_stats_json(r.input_stats);
   j["repeats"] = r.repeats;
   j["threads"] = r.threads;
   j["cpu"] = r.cpu;
@@ -143,12 +130,9 @@ std::string to_json(const ReportResult& r) {
     jr["method"] = row.variant.method;
     jr["parameters"] = json::object();
     for (const Setting& s : row.variant.settings) jr["parameters"][s.name] = s.value;
-    jr["levels"] = row.levels;
+    if (row.levels > 0) jr["levels"] = row.levels;  // shading rows are not quantized
     jr["errors"] = json::array();
-    for (const auto& f : row.figures) {
-      jr["errors"].push_back(
-          {{"name", f.name}, {"value", value(f.value)}, {"viewing_condition", f.viewing_condition}});
-    }
+    for (const auto& f : row.figures) jr["errors"].push_back(figure_json(f));
     jr["time_ms"] = {{"median", row.timing.median_ms},
                      {"min", row.timing.min_ms},
                      {"max", row.timing.max_ms},
@@ -165,10 +149,17 @@ std::string to_json(const ReportResult& r) {
   return j.dump(2) + "\n";
 }
 
-std::string to_svg(const ReportResult& r) {
-  constexpr double kWidth = 960, kHeight = 600;
-  constexpr double kLeft = 80, kRight = 250, kTop = 78, kBottom = 62;
-  const double plot_w = kWidth - kLeft - kRight, plot_h = kHeight - kTop - kBottom;
+namespace {
+
+constexpr double kWidth = 960, kPanelHeight = 620, kPlotHeight = 460;
+constexpr double kLeft = 80, kRight = 250;
+
+// One error-against-time plot of the rows of `stage` that carry `figure`, its plot area
+// starting at `kTop`: points with spread bars and labels, curves through the values of each
+// knob, the Pareto front as a staircase, and a legend listing the front.
+void svg_panel(std::ostringstream& s, const ReportResult& r, const std::string& stage, const std::string& figure,
+               bool higher_is_better, double top, const std::string& heading) {
+  const double kTop = top, plot_w = kWidth - kLeft - kRight, plot_h = kPlotHeight;
 
   struct Point {
     const Row* row;
@@ -176,11 +167,14 @@ std::string to_svg(const ReportResult& r) {
     bool infinite;
   };
   std::vector<Point> pts;
-  std::string condition;
+  std::vector<std::string> conditions;  // distinct, in row order (shading knobs each name their reference)
   for (const Row& row : r.rows) {
-    const metrics::Figure* f = find_figure(row, r.primary_figure);
+    if (row.variant.stage != stage) continue;
+    const metrics::Figure* f = find_figure(row, figure);
     if (!f || std::isnan(f->value) || !(row.timing.median_ms > 0)) continue;
-    condition = f->viewing_condition;
+    if (std::find(conditions.begin(), conditions.end(), f->viewing_condition) == conditions.end()) {
+      conditions.push_back(f->viewing_condition);
+    }
     pts.push_back({&row, row.timing.median_ms, std::max(row.timing.min_ms, 1e-6),
                    std::max(row.timing.max_ms, 1e-6), f->value, std::isinf(f->value)});
   }
@@ -217,21 +211,15 @@ std::string to_svg(const ReportResult& r) {
     return kTop + plot_h * (1.0 - (v - y_lo) / (y_hi - y_lo));
   };
 
-  std::ostringstream s;
-  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << kWidth << "\" height=\"" << kHeight
-    << "\" viewBox=\"0 0 " << kWidth << " " << kHeight
-    << "\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\" font-size=\"12\">\n";
-  s << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  const DisplaySpec& d = r.display;
-  s << "<text x=\"" << kLeft << "\" y=\"24\" font-size=\"16\" font-weight=\"bold\">Error against run time: "
-    << xml_escape(r.source) << " on " << xml_escape(d.name) << "</text>\n";
-  s << "<text x=\"" << kLeft << "\" y=\"44\">" << d.level_count() << " levels ("
-    << to_string(d.levels.spacing()) << "), " << r.width << "×" << r.height << " px; median of "
-    << r.repeats << " runs per point, " << r.threads << " thread" << (r.threads > 1 ? "s" : "")
-    << ", " << xml_escape(r.cpu) << "</text>\n";
-  s << "<text x=\"" << kLeft << "\" y=\"62\" fill=\"#444\">" << xml_escape(r.primary_figure) << " ("
-    << (r.primary_higher_is_better ? "higher" : "lower") << " is better), viewing condition: "
-    << xml_escape(condition) << "</text>\n";
+  s << "<text x=\"" << kLeft << "\" y=\"" << kTop - 36 << "\" font-weight=\"bold\">" << xml_escape(heading)
+    << "</text>\n";
+  for (size_t i = 0; i < std::max<size_t>(conditions.size(), 1) && i < 2; ++i) {
+    s << "<text x=\"" << kLeft << "\" y=\"" << kTop - 21 + 14.0 * static_cast<double>(i)
+      << "\" fill=\"#444\" font-size=\"11\">";
+    if (i == 0) s << xml_escape(figure) << " (" << (higher_is_better ? "higher" : "lower") << " is better), viewing condition: ";
+    s << xml_escape(conditions.empty() ? std::string("no point") : conditions[i])
+      << (i == 1 && conditions.size() > 2 ? " …" : "") << "</text>\n";
+  }
 
   // Grid and axes.
   s << "<g stroke=\"#ddd\" stroke-width=\"1\">\n";
@@ -259,11 +247,32 @@ std::string to_svg(const ReportResult& r) {
     s << "<text x=\"" << kLeft - 6 << "\" y=\"" << Y(v, false) + 4 << "\" text-anchor=\"end\">"
       << number(std::abs(v) < step * 1e-6 ? 0.0 : v, 4) << "</text>\n";
   }
-  s << "<text x=\"" << kLeft + plot_w / 2 << "\" y=\"" << kHeight - 20
+  s << "<text x=\"" << kLeft + plot_w / 2 << "\" y=\"" << kTop + plot_h + 36
     << "\" text-anchor=\"middle\">median run time per frame (log scale); bars: fastest to slowest run</text>\n";
   s << "<text transform=\"translate(20," << kTop + plot_h / 2 << ") rotate(-90)\" text-anchor=\"middle\">"
-    << xml_escape(r.primary_figure) << (r.primary_higher_is_better ? " (better ↑)" : " (better ↓)")
+    << xml_escape(figure) << (higher_is_better ? " (better ↑)" : " (better ↓)")
     << "</text>\n";
+
+  // Each knob's values joined in order, so a setting reads as a curve.
+  std::vector<std::string> knobs;
+  for (const Point& p : pts) {
+    if (p.row->variant.settings.empty()) continue;
+    const std::string key = p.row->variant.method + " " + p.row->variant.settings.front().name;
+    if (std::find(knobs.begin(), knobs.end(), key) == knobs.end()) knobs.push_back(key);
+  }
+  for (const std::string& key : knobs) {
+    std::vector<const Point*> curve;
+    for (const Point& p : pts) {
+      if (!p.row->variant.settings.empty() &&
+          p.row->variant.method + " " + p.row->variant.settings.front().name == key) {
+        curve.push_back(&p);
+      }
+    }
+    if (curve.size() < 2) continue;
+    s << "<polyline fill=\"none\" stroke=\"#1f77b4\" stroke-width=\"1.2\" points=\"";
+    for (const Point* p : curve) s << X(p->t) << "," << Y(p->v, p->infinite) << " ";
+    s << "\"><title>" << xml_escape(key) << "</title></polyline>\n";
+  }
 
   // The Pareto front as a staircase: from each front point to the next faster-but-worse one.
   std::vector<const Point*> front;
@@ -325,7 +334,7 @@ std::string to_svg(const ReportResult& r) {
   }
   if (pts.empty()) {
     s << "<text x=\"" << kLeft + plot_w / 2 << "\" y=\"" << kTop + plot_h / 2
-      << "\" text-anchor=\"middle\">no point has a finite " << xml_escape(r.primary_figure) << "</text>\n";
+      << "\" text-anchor=\"middle\">no point has a finite " << xml_escape(figure) << "</text>\n";
   }
 
   // Legend, right of the plot.
@@ -337,6 +346,12 @@ std::string to_svg(const ReportResult& r) {
   ly += 40;
   s << "<circle cx=\"" << lx + 5 << "\" cy=\"" << ly << "\" r=\"4.5\" fill=\"white\" stroke=\"#555\" stroke-width=\"1.5\"/>"
     << "<text x=\"" << lx + 16 << "\" y=\"" << ly + 4 << "\">dominated by a front point</text>\n";
+  if (!knobs.empty()) {
+    ly += 22;
+    s << "<line x1=\"" << lx << "\" y1=\"" << ly << "\" x2=\"" << lx + 12 << "\" y2=\"" << ly
+      << "\" stroke=\"#1f77b4\" stroke-width=\"1.2\"/>"
+      << "<text x=\"" << lx + 16 << "\" y=\"" << ly + 4 << "\">one setting, its values in order</text>\n";
+  }
   ly += 28;
   s << "<text x=\"" << lx << "\" y=\"" << ly << "\" font-weight=\"bold\">front, fastest first</text>\n";
   for (const Point* p : front) {
@@ -345,41 +360,42 @@ std::string to_svg(const ReportResult& r) {
     s << "<text x=\"" << lx << "\" y=\"" << ly << "\" font-size=\"11\">" << xml_escape(p->row->variant.label())
       << ": " << number(p->v, 4) << ", " << time_label(p->t) << "</text>\n";
   }
+}
+
+}  // namespace
+
+std::string to_svg(const ReportResult& r) {
+  bool shading = false;
+  for (const Row& row : r.rows) shading |= row.variant.stage == "shade" && find_figure(row, kShadeFigure);
+  const double height = kPanelHeight + (shading ? kPanelHeight - 40 : 0);
+  std::ostringstream s;
+  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << kWidth << "\" height=\"" << height
+    << "\" viewBox=\"0 0 " << kWidth << " " << height
+    << "\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\" font-size=\"12\">\n";
+  s << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  const DisplaySpec& d = r.display;
+  s << "<text x=\"" << kLeft << "\" y=\"24\" font-size=\"16\" font-weight=\"bold\">Error against run time: "
+    << xml_escape(r.source) << " on " << xml_escape(d.name) << "</text>\n";
+  s << "<text x=\"" << kLeft << "\" y=\"44\">" << d.level_count() << " levels ("
+    << to_string(d.levels.spacing()) << "), " << r.width << "×" << r.height << " px; median of "
+    << r.repeats << " runs per point, " << r.threads << " thread" << (r.threads > 1 ? "s" : "")
+    << ", " << xml_escape(r.cpu) << "</text>\n";
+  svg_panel(s, r, "quantize", r.primary_figure, r.primary_higher_is_better, 110,
+            "Quantizer methods: error of what the display shows, against the method's own time");
+  if (shading) {
+    svg_panel(s, r, "shade", kShadeFigure, true, kPanelHeight + 70,
+              "Shading settings: the rendered intensity against the converged render, against render time");
+  }
   s << "</svg>\n";
   return s.str();
 }
 
-void prepare_report_dir(const std::string& dir) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) {
-    throw Error(ErrorCode::kIo, "--out " + dir + ": cannot create the output folder (" +
-                                    (ec ? ec.message() : "not a folder") +
-                                    "); choose a writable folder with --out DIR");
-  }
-  const fs::path probe = fs::path(dir) / ".phosphor-write-test";
-  {
-    std::ofstream f(probe);
-    if (!f) {
-      throw Error(ErrorCode::kIo, "--out " + dir +
-                                      ": the folder is not writable; choose a writable folder with --out DIR");
-    }
-  }
-  fs::remove(probe, ec);
-}
-
 std::vector<std::string> write_report_files(const ReportResult& r, const std::string& dir) {
-  prepare_report_dir(dir);
+  prepare_out_dir(dir);
   std::vector<std::string> written;
   auto write = [&](const char* name, const std::string& text) {
-    const std::string path = (fs::path(dir) / name).string();
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) {
-      throw Error(ErrorCode::kIo, path + ": write failed; check that the folder is writable and not full");
-    }
-    written.push_back(path);
+    written.push_back((fs::path(dir) / name).string());
+    write_text_file(written.back(), text);
   };
   write("report.csv", to_csv(r));
   write("report.json", to_json(r));

@@ -13,10 +13,8 @@ std::string to_csv(const ReportResult& result);
 std::string to_json(const ReportResult& result);
 std::string to_svg(const ReportResult& result);
 
-// Creates `dir` if missing and checks it is writable, so a bad --out fails before any work.
-void prepare_report_dir(const std::string& dir);
-
-// Writes report.csv, report.json and report.svg into `dir` (created if missing); returns
+// Writes report.csv, report.json and report.svg into `dir` (created and checked by
+// run_files.h's prepare_out_dir, which a command calls before the work); returns
 // the paths written.
 std::vector<std::string> write_report_files(const ReportResult& result, const std::string& dir);
 

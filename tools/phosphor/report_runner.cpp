@@ -7,6 +7,9 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
+#include <map>
+#include <memory>
 
 #include "driver/error.h"
 #include "host/shade/renderer.h"
@@ -14,10 +17,41 @@
 
 namespace phosphor::cli::report {
 
+namespace {
+
+// Sets `value` on every light `wants` picks; returns how many it changed.
+int set_on_lights(shade::Scene& scene, bool (*wants)(const shade::Light&), int shade::Light::*field,
+                  const std::string& value) {
+  int changed = 0;
+  for (shade::Light& l : scene.lights) {
+    if (!wants(l)) continue;
+    l.*field = std::stoi(value);
+    ++changed;
+  }
+  return changed;
+}
+
+}  // namespace
+
 const std::vector<Knob>& quality_knobs() {
-  // No quantizer method on this build has a setting that trades time for error; a method
-  // that gains one (DBS passes) is measured at each value by adding its entry here.
-  static const std::vector<Knob> knobs;
+  static const std::vector<Knob> knobs = {
+      {"quantize", "dbs_passes", {"1", "2", "4", "8"}, "", "",
+       [](quantize::Options& o, const std::string& v) { o.dbs_passes = std::stoi(v); }, nullptr},
+      // Sample points per distributed source: the penumbra and the source's own falloff
+      // converge as they grow (the scene's shadows are computed per sample).
+      {"shade", "light_samples", {"1", "4", "16", "64"}, "256", "distributed light (rectangle, disc or sphere)",
+       nullptr,
+       [](shade::Scene& s, const std::string& v) {
+         return set_on_lights(s, [](const shade::Light& l) { return l.distributed(); }, &shade::Light::samples, v);
+       }},
+      // Shadow-map texels per side: the shadow edges converge as it grows.
+      {"shade", "shadow_map_size", {"128", "256", "512", "1024"}, "2048", "light with \"shadow\": \"map\"",
+       nullptr,
+       [](shade::Scene& s, const std::string& v) {
+         return set_on_lights(s, [](const shade::Light& l) { return l.shadow == shade::ShadowKind::kMap; },
+                              &shade::Light::shadow_map_size, v);
+       }},
+  };
   return knobs;
 }
 
@@ -29,16 +63,27 @@ std::string Variant::label() const {
 
 const std::vector<MetricDef>& quantizer_metrics() {
   static const std::vector<MetricDef> defs = {
-      {"gaussian_psnr_db", true,
-       [](const Frame<float>& o, const Frame<float>& d, const LevelTable& t) {
-         return metrics::gaussian_psnr(o, d, t, 1.0);
-       }},
-      {"tone_bias", false,
-       [](const Frame<float>& o, const Frame<float>& d, const LevelTable& t) {
-         return metrics::tone_bias(o, d, t);
-       }},
-  };
+      {"gaussian_psnr_db", true}, {"hvs_psnr_db", true}, {"ssim_hvs", true}, {"tone_bias", false}};
   return defs;
+}
+
+std::vector<metrics::Figure> shading_figures(const Frame<float>& rendered, const Frame<float>& reference,
+                                             const std::string& reference_setting) {
+  if (rendered.width() != reference.width() || rendered.height() != reference.height() ||
+      rendered.channels() != reference.channels()) {
+    throw Error(ErrorCode::kInternal, "shading figures: the render and its reference differ in size");
+  }
+  double se = 0;
+  for (size_t i = 0; i < rendered.samples().size(); ++i) {
+    const double d = static_cast<double>(rendered.samples()[i]) - reference.samples()[i];
+    se += d * d;
+  }
+  const double mse = rendered.samples().empty() ? 0.0 : se / static_cast<double>(rendered.samples().size());
+  const std::string against = "intensity.pfm against the scene rendered with " + reference_setting +
+                              " (others as in the scene), per pixel, linear light, unsaturated";
+  return {{kShadeFigure, mse > 0 ? 10.0 * std::log10(1.0 / mse) : std::numeric_limits<double>::infinity(),
+           "none: " + against + ", peak 1"},
+          {"shade_rmse", std::sqrt(mse), "none: " + against}};
 }
 
 Timing summarize(std::vector<double> ms) {
@@ -59,7 +104,7 @@ Timing summarize(std::vector<double> ms) {
   return t;
 }
 
-std::vector<Variant> plan(const ReportOptions& o, std::vector<Skipped>& skipped) {
+std::vector<Variant> plan(const ReportOptions& o, std::vector<Skipped>& skipped, const shade::Scene* scene) {
   for (const std::string& name : o.only_methods) quantize::find_method(name);  // names it if unknown
   std::vector<Variant> out;
   for (const quantize::Method& m : quantize::methods()) {
@@ -70,11 +115,24 @@ std::vector<Variant> plan(const ReportOptions& o, std::vector<Skipped>& skipped)
     }
     bool has_knob = false;
     for (const Knob& k : quality_knobs()) {
-      if (k.stage != "quantize" || k.method != m.name) continue;
+      if (k.stage != "quantize" || m.knob.empty() || k.name != m.knob) continue;
       has_knob = true;
       for (const std::string& v : k.values) out.push_back({"quantize", m.name, {{k.name, v}}});
     }
     if (!has_knob) out.push_back({"quantize", m.name, {}});
+  }
+  if (!scene) return out;
+  for (const Knob& k : quality_knobs()) {
+    if (k.stage != "shade") continue;
+    shade::Scene probe = *scene;
+    if (!o.only_methods.empty()) {
+      skipped.push_back({"shade " + k.name, "--method names quantizer methods; run without it to measure the "
+                                            "shading settings"});
+    } else if (k.apply_scene(probe, k.values.front()) == 0) {
+      skipped.push_back({"shade " + k.name, "the scene has no " + k.applies_to});
+    } else {
+      for (const std::string& v : k.values) out.push_back({"shade", "render", {{k.name, v}}});
+    }
   }
   return out;
 }
@@ -91,8 +149,8 @@ void mark_pareto(std::vector<Row>& rows, const std::string& figure, bool higher_
   };
   for (Row& r : rows) {
     double vr;
-    r.pareto = value(r, vr);
-    if (!r.pareto) continue;
+    if (!value(r, vr)) continue;
+    r.pareto = true;
     for (const Row& q : rows) {
       double vq;
       if (&q == &r || !value(q, vq)) continue;
@@ -181,9 +239,19 @@ ReportResult run_report(const PipelineInput& in, const ReportOptions& o) {
   r.repeats = o.repeats;
   r.threads = o.threads;
   r.cpu = cpu_model();
-  const std::vector<Variant> variants = plan(o, r.skipped);
   const bool scene = in.scene.has_value();
-  Progress progress(o.progress, (scene ? o.repeats : 1) + static_cast<int>(variants.size()) * o.repeats);
+  const std::vector<Variant> variants = plan(o, r.skipped, scene ? &*in.scene : nullptr);
+  // One converged reference render per shading knob that has rows.
+  std::vector<std::string> shade_knobs;
+  for (const Variant& v : variants) {
+    if (v.stage == "shade" && std::find(shade_knobs.begin(), shade_knobs.end(), v.settings[0].name) == shade_knobs.end()) {
+      shade_knobs.push_back(v.settings[0].name);
+    }
+  }
+  Progress progress(o.progress, (scene ? o.repeats : 1) + static_cast<int>(shade_knobs.size()) +
+                                    static_cast<int>(variants.size()) * o.repeats);
+  shade::RenderOptions render_options;
+  render_options.threads = o.threads;
 
   // The input every method sees: the shaded frame (timed over the same repeats) or the
   // decoded image fitted to the display.
@@ -192,16 +260,12 @@ ReportResult run_report(const PipelineInput& in, const ReportOptions& o) {
     std::vector<double> ms;
     for (int i = 0; i < o.repeats; ++i) {
       const auto start = Clock::now();
-      linear = shade::render(*in.scene, d.width, d.height);
+      linear = shade::render(*in.scene, d.width, d.height, render_options, nullptr);
       ms.push_back(elapsed_ms(start));
       progress.step("shade", "run " + std::to_string(i + 1) + "/" + std::to_string(o.repeats));
     }
     r.preparation.push_back({"shade", true, summarize(ms).median_ms,
                              "median of " + std::to_string(o.repeats) + " runs"});
-    r.skipped.push_back(
-        {"shading quality settings",
-         "this build's renderer has no setting that trades time for error, so no shading rows "
-         "are measured against a converged reference"});
   } else {
     const auto start = Clock::now();
     const Frame<float> image = load_linear_image(in.image_path, in.linear_image, true);
@@ -230,26 +294,89 @@ ReportResult run_report(const PipelineInput& in, const ReportOptions& o) {
   r.primary_higher_is_better = primary->higher_is_better;
 
   const double megapixels = static_cast<double>(linear.pixel_count()) / 1e6;
+  auto finish_row = [&](Row& row, std::vector<double> ms, bool identical) {
+    row.timing = summarize(std::move(ms));
+    row.megapixels_per_second = row.timing.median_ms > 0 ? megapixels / (row.timing.median_ms / 1e3) : 0.0;
+    row.threads = o.threads;
+    row.note = o.repeats > 1 ? (identical ? "output identical across runs"
+                                          : "output differs between runs with the same seed")
+                             : "";
+  };
+
+  // What the figures compare against, built once per input (and once per expansion factor
+  // of the resolution-expanding cells): the costly filtering of the original is shared.
+  std::map<int, Frame<float>> coarse_inputs;
+  std::map<int, std::unique_ptr<metrics::FigureReference>> figure_references;
+  auto coarse_input = [&](int n) -> const Frame<float>& {
+    auto it = coarse_inputs.find(n);
+    if (it == coarse_inputs.end()) {
+      it = coarse_inputs.emplace(n, fit_to_display(linear, (linear.width() + n - 1) / n,
+                                                   (linear.height() + n - 1) / n)).first;
+    }
+    return it->second;
+  };
+  auto figure_reference = [&](int n) -> const metrics::FigureReference& {
+    auto& ref = figure_references[n];
+    if (!ref) {
+      ref = std::make_unique<metrics::FigureReference>(
+          n > 1 ? quantize::crop(quantize::expand_nearest(coarse_input(n), n), linear.width(), linear.height())
+                : linear,
+          d.levels);
+    }
+    return *ref;
+  };
+
+  std::map<std::string, Frame<float>> shade_references;
   for (const Variant& v : variants) {
+    Row row;
+    row.variant = v;
+    if (v.stage == "shade") {
+      const Setting& setting = v.settings.front();
+      const Knob& knob = *std::find_if(quality_knobs().begin(), quality_knobs().end(),
+                                       [&](const Knob& k) { return k.stage == "shade" && k.name == setting.name; });
+      const std::string reference_setting = knob.name + "=" + knob.reference;
+      if (!shade_references.count(knob.name)) {
+        shade::Scene converged = *in.scene;
+        knob.apply_scene(converged, knob.reference);
+        const auto start = Clock::now();
+        shade_references[knob.name] = shade::render(converged, d.width, d.height, render_options, nullptr);
+        r.preparation.push_back({"shade reference " + reference_setting, true, elapsed_ms(start),
+                                 "the converged render the " + knob.name + " rows are measured against, once"});
+        progress.step("shade reference " + reference_setting);
+      }
+      shade::Scene configured = *in.scene;
+      knob.apply_scene(configured, setting.value);
+      std::vector<double> ms;
+      Frame<float> first;
+      bool identical = true;
+      for (int i = 0; i < o.repeats; ++i) {
+        const auto start = Clock::now();
+        Frame<float> rendered = shade::render(configured, d.width, d.height, render_options, nullptr);
+        ms.push_back(elapsed_ms(start));
+        if (i == 0) first = std::move(rendered);
+        else identical = identical && rendered == first;
+        progress.step(v.label(), "run " + std::to_string(i + 1) + "/" + std::to_string(o.repeats));
+      }
+      row.figures = shading_figures(first, shade_references[knob.name], reference_setting);
+      finish_row(row, std::move(ms), identical);
+      r.rows.push_back(std::move(row));
+      continue;
+    }
+
     const quantize::Method& method = quantize::find_method(v.method);
     quantize::Options qo;
     qo.seed = o.seed;
     qo.threads = o.threads;
     for (const Setting& s : v.settings) {
       for (const Knob& k : quality_knobs()) {
-        if (k.stage == v.stage && k.method == v.method && k.name == s.name) k.apply(qo, s.value);
+        if (k.stage == "quantize" && k.name == s.name) k.apply_quantize(qo, s.value);
       }
     }
-    Row row;
-    row.variant = v;
     row.levels = d.level_count();
-    row.threads = o.threads;
     // Resolution-expanding cells (Method::expand = n) take the scene at 1/n of the size
     // and are compared with it replicated back up, cropped to the display.
     const int n = method.expand;
-    Frame<float> coarse;
-    if (n > 1) coarse = fit_to_display(linear, (linear.width() + n - 1) / n, (linear.height() + n - 1) / n);
-    const Frame<float>& input = n > 1 ? coarse : linear;
+    const Frame<float>& input = n > 1 ? coarse_input(n) : linear;
     std::vector<double> ms;
     LevelFrame first;
     bool identical = true;
@@ -276,20 +403,19 @@ ReportResult run_report(const PipelineInput& in, const ReportOptions& o) {
                                               std::to_string(d.level_count()) + " levels");
       }
     }
-    row.timing = summarize(ms);
-    row.megapixels_per_second =
-        row.timing.median_ms > 0 ? megapixels / (row.timing.median_ms / 1e3) : 0.0;
-    const Frame<float> displayed = metrics::displayed_intensity(first, d.levels);
-    const Frame<float> reference =
-        n > 1 ? quantize::crop(quantize::expand_nearest(coarse, n), linear.width(), linear.height()) : linear;
-    for (const MetricDef& m : defs) row.figures.push_back(m.compute(reference, displayed, d.levels));
-    row.note = o.repeats > 1 ? (identical ? "output identical across runs"
-                                          : "output differs between runs with the same seed")
-                             : "";
+    finish_row(row, std::move(ms), identical);
+    const std::vector<metrics::Figure> figures =
+        figure_reference(n).figures(metrics::displayed_intensity(first, d.levels));
+    for (const MetricDef& m : defs) {
+      for (const metrics::Figure& f : figures) {
+        if (f.name == m.name) row.figures.push_back(f);
+      }
+    }
     r.rows.push_back(std::move(row));
   }
   progress.finish();
   mark_pareto(r.rows, r.primary_figure, r.primary_higher_is_better);
+  mark_pareto(r.rows, kShadeFigure, true);
   return r;
 }
 

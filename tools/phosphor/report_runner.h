@@ -13,6 +13,7 @@
 #include "driver/frame.h"
 #include "host/metrics/error_metrics.h"
 #include "host/quantize/quantizer.h"
+#include "host/shade/scene.h"
 #include "tools/phosphor/pipeline.h"
 
 namespace phosphor::cli::report {
@@ -24,18 +25,24 @@ struct Setting {
   bool operator==(const Setting&) const = default;
 };
 
-// A knob that trades run time for error, as data: the report runs the method once per
-// value. Adding a knob is adding one entry to quality_knobs(); nothing else changes.
+// A knob that trades run time for error, as data: the report runs once per value. Adding
+// a knob is adding one entry to quality_knobs(); nothing else changes.
+//   quantize knobs act on every method whose Method::knob names them (dbs_passes);
+//   shade knobs act on the scene's lights, and their rows are measured against the same
+//   scene rendered once with the knob at `reference` (the converged setting).
 struct Knob {
-  std::string stage;   // "quantize" or "shade"
-  std::string method;  // the quantizer method (or shading configuration) it belongs to
-  std::string name;    // e.g. "passes"
+  std::string stage;  // "quantize" or "shade"
+  std::string name;   // e.g. "dbs_passes", "light_samples"
   std::vector<std::string> values;
-  // Applies one value to the options the method runs with.
-  std::function<void(quantize::Options&, const std::string&)> apply;
+  std::string reference;   // shade: the converged value
+  std::string applies_to;  // shade: what in a scene it changes, for the skipped list
+  std::function<void(quantize::Options&, const std::string&)> apply_quantize;
+  // Sets the value on everything in the scene it concerns; returns how many lights changed
+  // (0: the scene has nothing this knob acts on).
+  std::function<int(shade::Scene&, const std::string&)> apply_scene;
 };
 
-// The knobs this build knows (empty entries are never listed).
+// The knobs this build knows.
 const std::vector<Knob>& quality_knobs();
 
 // One point to measure.
@@ -46,18 +53,23 @@ struct Variant {
   std::string label() const;  // "method" or "method passes=4"
 };
 
-// An error figure computed by the report: the definition lives in host/metrics; this names
-// it and says whether a higher value is better (PSNR) or worse (bias, RMSE).
+// An error figure of a quantizer row: the definition lives in host/metrics; this names it
+// and says whether a higher value is better (PSNR, SSIM) or worse (bias).
 struct MetricDef {
   std::string name;
   bool higher_is_better = true;
-  std::function<metrics::Figure(const Frame<float>& original, const Frame<float>& displayed,
-                                const LevelTable& table)>
-      compute;
 };
-// The figures a quantizer row carries, the first being the one the SVG plots unless
-// ReportOptions::primary names another.
+// The figures a quantizer row carries, in CSV order, the first being the one the SVG plots
+// unless ReportOptions::primary names another: gaussian_psnr_db, hvs_psnr_db (Näsänen,
+// S = 3000), ssim_hvs, tone_bias. They are computed by one metrics::FigureReference per
+// input (the original's filtered forms once), each displayed frame filtered once.
 const std::vector<MetricDef>& quantizer_metrics();
+
+// The figures a shading row carries: intensity.pfm against the converged render, per
+// pixel in linear light (RMSE, and PSNR with peak 1 = the display's I_max).
+inline constexpr const char* kShadeFigure = "shade_psnr_db";
+std::vector<metrics::Figure> shading_figures(const Frame<float>& rendered, const Frame<float>& reference,
+                                             const std::string& reference_setting);
 
 struct Timing {
   std::vector<double> milliseconds;  // every run, in order
@@ -72,7 +84,7 @@ Timing summarize(std::vector<double> milliseconds);
 
 struct Row {
   Variant variant;
-  int levels = 0;
+  int levels = 0;  // of the display; 0 for shading rows (nothing is quantized)
   std::vector<metrics::Figure> figures;
   Timing timing;
   double megapixels_per_second = 0.0;
@@ -102,7 +114,7 @@ struct ReportResult {
   int width = 0, height = 0;  // of the frame every method ran on
   int repeats = 0;
   int threads = 1;
-  std::string primary_figure;
+  std::string primary_figure;  // what the quantizer rows are plotted and ranked by
   bool primary_higher_is_better = true;
   std::vector<Row> rows;
   std::vector<Skipped> skipped;
@@ -111,10 +123,14 @@ struct ReportResult {
   std::string cpu;
 };
 
-// Which points a display gets: every registered method (or those named) and each knob value.
-std::vector<Variant> plan(const ReportOptions& options, std::vector<Skipped>& skipped);
+// Which points a display gets: every registered method (or those named) and each knob
+// value; with a scene, each shading knob value that acts on it.
+std::vector<Variant> plan(const ReportOptions& options, std::vector<Skipped>& skipped,
+                          const shade::Scene* scene = nullptr);
 
-// Marks the rows no other row beats on both time and the primary figure.
+// Among the rows that carry `figure`, marks those no other such row beats on both time
+// and the figure; rows without it are left as they are (shading and quantizer rows are
+// ranked apart, each by its own figure).
 void mark_pareto(std::vector<Row>& rows, const std::string& figure, bool higher_is_better);
 
 // Shades or loads the input, then runs and measures every variant.

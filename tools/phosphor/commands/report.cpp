@@ -1,5 +1,6 @@
 // report: every applicable method (and every time-for-error setting) on one input, each run
 // several times; writes report.csv, report.json and report.svg.
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
@@ -10,6 +11,7 @@
 #include "tools/phosphor/command.h"
 #include "tools/phosphor/report_files.h"
 #include "tools/phosphor/report_runner.h"
+#include "tools/phosphor/run_files.h"
 
 namespace phosphor::cli {
 namespace {
@@ -61,7 +63,7 @@ PHOSPHOR_COMMAND(40, [](CLI::App& app, int& exit_code) {
     o.only_methods = f->methods;
     o.primary = f->primary;
     o.progress = !f->quiet;
-    report::prepare_report_dir(f->out);  // a bad --out fails before any work
+    prepare_out_dir(f->out);  // a bad --out fails before any work
     PipelineInput input;
     if (f->input.empty()) {
       input.scene = shade::default_scene();
@@ -75,16 +77,18 @@ PHOSPHOR_COMMAND(40, [](CLI::App& app, int& exit_code) {
       input.source_name = f->input;
     }
     const report::ReportResult r = report::run_report(input, o);
-    std::printf("%-24s %12s %10s %10s %9s  %s\n", "method", r.primary_figure.c_str(), "median ms",
-                "spread ms", "Mpx/s", "front");
+    std::printf("%-28s %-16s %10s %10s %10s %9s  %s\n", "method", "figure", "value", "median ms", "spread ms",
+                "Mpx/s", "front");
     for (const auto& row : r.rows) {
-      double v = 0;
+      // Quantizer rows show the primary figure, shading rows their error against the reference.
+      const std::string figure = row.variant.stage == "shade" ? report::kShadeFigure : r.primary_figure;
+      double v = std::nan("");
       for (const auto& fig : row.figures) {
-        if (fig.name == r.primary_figure) v = fig.value;
+        if (fig.name == figure) v = fig.value;
       }
-      std::printf("%-24s %12.4f %10.3f %10.3f %9.2f  %s\n", row.variant.label().c_str(), v,
-                  row.timing.median_ms, row.timing.max_ms - row.timing.min_ms,
-                  row.megapixels_per_second, row.pareto ? "yes" : "");
+      std::printf("%-28s %-16s %10.4f %10.3f %10.3f %9.2f  %s\n", row.variant.label().c_str(), figure.c_str(), v,
+                  row.timing.median_ms, row.timing.max_ms - row.timing.min_ms, row.megapixels_per_second,
+                  row.pareto ? "yes" : "");
     }
     for (const auto& s : r.skipped) std::printf("skipped: %s (%s)\n", s.what.c_str(), s.why.c_str());
     for (const auto& path : report::write_report_files(r, f->out)) std::printf("wrote %s\n", path.c_str());
