@@ -215,7 +215,8 @@ TEST(ReportRun, ShadingKnobsAreMeasuredAgainstAConvergedRenderOfTheSameScene) {
   EXPECT_EQ(references, 2u);
   // The SVG draws the shading settings in their own panel, each knob as a curve.
   const std::string svg = to_svg(r);
-  EXPECT_NE(svg.find("Shading settings"), std::string::npos);
+  EXPECT_NE(svg.find("Shading setting light_samples"), std::string::npos);
+  EXPECT_NE(svg.find("Shading setting shadow_map_size"), std::string::npos);
   EXPECT_NE(svg.find(">render light_samples=64<"), std::string::npos);
   EXPECT_NE(svg.find("<title>render shadow_map_size</title>"), std::string::npos);
   EXPECT_NE(svg.find("<title>dbs dbs_passes</title>"), std::string::npos);

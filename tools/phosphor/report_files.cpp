@@ -157,8 +157,8 @@ constexpr double kLeft = 80, kRight = 250;
 // One error-against-time plot of the rows of `stage` that carry `figure`, its plot area
 // starting at `kTop`: points with spread bars and labels, curves through the values of each
 // knob, the Pareto front as a staircase, and a legend listing the front.
-void svg_panel(std::ostringstream& s, const ReportResult& r, const std::string& stage, const std::string& figure,
-               bool higher_is_better, double top, const std::string& heading) {
+void svg_panel(std::ostringstream& s, const ReportResult& r, const std::string& stage, const std::string& knob,
+               const std::string& figure, bool higher_is_better, double top, const std::string& heading) {
   const double kTop = top, plot_w = kWidth - kLeft - kRight, plot_h = kPlotHeight;
 
   struct Point {
@@ -170,6 +170,7 @@ void svg_panel(std::ostringstream& s, const ReportResult& r, const std::string& 
   std::vector<std::string> conditions;  // distinct, in row order (shading knobs each name their reference)
   for (const Row& row : r.rows) {
     if (row.variant.stage != stage) continue;
+    if (!knob.empty() && (row.variant.settings.empty() || row.variant.settings.front().name != knob)) continue;
     const metrics::Figure* f = find_figure(row, figure);
     if (!f || std::isnan(f->value) || !(row.timing.median_ms > 0)) continue;
     if (std::find(conditions.begin(), conditions.end(), f->viewing_condition) == conditions.end()) {
@@ -365,9 +366,14 @@ void svg_panel(std::ostringstream& s, const ReportResult& r, const std::string& 
 }  // namespace
 
 std::string to_svg(const ReportResult& r) {
-  bool shading = false;
-  for (const Row& row : r.rows) shading |= row.variant.stage == "shade" && find_figure(row, kShadeFigure);
-  const double height = kPanelHeight + (shading ? kPanelHeight - 40 : 0);
+  // One panel for the quantizer methods, one per shading knob (each has its own reference).
+  std::vector<std::string> shade_knobs;
+  for (const Row& row : r.rows) {
+    if (row.variant.stage != "shade" || row.variant.settings.empty() || !find_figure(row, kShadeFigure)) continue;
+    const std::string& k = row.variant.settings.front().name;
+    if (std::find(shade_knobs.begin(), shade_knobs.end(), k) == shade_knobs.end()) shade_knobs.push_back(k);
+  }
+  const double height = kPanelHeight + static_cast<double>(shade_knobs.size()) * (kPanelHeight - 40);
   std::ostringstream s;
   s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << kWidth << "\" height=\"" << height
     << "\" viewBox=\"0 0 " << kWidth << " " << height
@@ -380,11 +386,12 @@ std::string to_svg(const ReportResult& r) {
     << to_string(d.levels.spacing()) << "), " << r.width << "×" << r.height << " px; median of "
     << r.repeats << " runs per point, " << r.threads << " thread" << (r.threads > 1 ? "s" : "")
     << ", " << xml_escape(r.cpu) << "</text>\n";
-  svg_panel(s, r, "quantize", r.primary_figure, r.primary_higher_is_better, 110,
+  svg_panel(s, r, "quantize", "", r.primary_figure, r.primary_higher_is_better, 110,
             "Quantizer methods: error of what the display shows, against the method's own time");
-  if (shading) {
-    svg_panel(s, r, "shade", kShadeFigure, true, kPanelHeight + 70,
-              "Shading settings: the rendered intensity against the converged render, against render time");
+  for (size_t i = 0; i < shade_knobs.size(); ++i) {
+    svg_panel(s, r, "shade", shade_knobs[i], kShadeFigure, true,
+              kPanelHeight + 70 + static_cast<double>(i) * (kPanelHeight - 40),
+              "Shading setting " + shade_knobs[i] + ": the render against the converged render, against render time");
   }
   s << "</svg>\n";
   return s.str();

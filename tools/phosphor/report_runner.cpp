@@ -415,7 +415,18 @@ ReportResult run_report(const PipelineInput& in, const ReportOptions& o) {
   }
   progress.finish();
   mark_pareto(r.rows, r.primary_figure, r.primary_higher_is_better);
-  mark_pareto(r.rows, kShadeFigure, true);
+  // Each shading knob is measured against its own reference, so each has its own front.
+  for (const std::string& knob : shade_knobs) {
+    std::vector<Row> of_knob;
+    for (const Row& row : r.rows) {
+      if (row.variant.stage == "shade" && row.variant.settings.front().name == knob) of_knob.push_back(row);
+    }
+    mark_pareto(of_knob, kShadeFigure, true);
+    size_t i = 0;
+    for (Row& row : r.rows) {
+      if (row.variant.stage == "shade" && row.variant.settings.front().name == knob) row.pareto = of_knob[i++].pareto;
+    }
+  }
   return r;
 }
 
