@@ -197,7 +197,7 @@ TEST_F(PushHid, PermissionDeniedNamesTheUdevRule) {
   ::chmod((dir / "in.pgm").c_str(), 0644);
   ASSERT_EQ(::chmod((root / "dev/bus/usb/001/002").c_str(), 0600), 0);
   for (const std::string to : {"hid", "hid:1-2:1.0"}) {
-    const CommandRun r = run_command("setpriv --reuid=65534 --regid=65534 --clear-groups " + std::string(PHOSPHOR_BIN) +
+    const testing::CommandResult r = testing::run_command("setpriv --reuid=65534 --regid=65534 --clear-groups " + std::string(PHOSPHOR_BIN) +
                              " push " + (dir / "in.pgm").string() + " --to " + to);
     EXPECT_NE(r.exit_code, 0) << to;
     EXPECT_TRUE(contains(r.output, "PHOSPHOR_ERROR_ACCESS")) << to << ": " << r.output;
