@@ -117,15 +117,12 @@ TEST_P(DemoOnColourPreset, KeepsColourInEveryFile) {
     "lights": [{"type": "point", "position": [2.5, 4, 3], "intensity": 3.5}],
     "spheres": [{"center": [0, 1, 0], "radius": 1, "material": "ball"}],
     "planes": [{"center": [0, 0, 0], "normal": [0, 1, 0], "half_size": 6, "material": "floor"}]})";
-  std::string out;
-  ASSERT_EQ(run_quiet("render " + (dir / "scene.json").string() + " --display " + d.name + " --method fs --out " +
-                          dir.string(),
-                      &out),
-            0)
-      << out;
+  const testing::CommandResult rendered = testing::run_phosphor(
+      "render " + (dir / "scene.json").string() + " --display " + d.name + " --method fs --out " + dir.string());
+  ASSERT_EQ(rendered.exit_code, 0) << rendered.output;
   // The built-in scene runs too (demo), in colour.
-  std::string demo_out;
-  ASSERT_EQ(run_quiet("demo --display " + d.name + " --out " + (dir / "demo").string(), &demo_out), 0) << demo_out;
+  const testing::CommandResult demo = testing::run_phosphor("demo --display " + d.name + " --out " + (dir / "demo").string());
+  ASSERT_EQ(demo.exit_code, 0) << demo.output;
   EXPECT_TRUE(fs::exists(dir / "demo" / "levels.ppm"));
 
   // intensity.pfm: the shaded frame in colour (PF), linear light.

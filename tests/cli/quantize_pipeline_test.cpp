@@ -110,7 +110,7 @@ TEST_F(QuantizePipeline, SizeFlagQuantizesAtTheImagesOwnSizeAndReportsEveryFigur
   EXPECT_NE(fitted.output.find("fitted"), std::string::npos) << fitted.output;
 
   // A colour display: the colour image keeps its colour, each component gets its figures.
-  const RunResult c = run("quantize " + colour_image_ + " --display rgb565-320x240 --method fs --size 40x24 --out " + out);
+  const testing::CommandResult c = testing::run_phosphor("quantize " + colour_image_ + " --display rgb565-320x240 --method fs --size 40x24 --out " + out);
   ASSERT_EQ(c.exit_code, 0) << c.output;
   const RawImage colour_levels = read_pnm(out + "/levels.ppm");
   EXPECT_EQ(colour_levels.samples.channels(), 3);
