@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
-# Installs every Debian package listed in scripts/packages/*.txt that is not installed yet.
+# Installs every Debian package listed in scripts/packages/*.txt (or in the list files given as
+# arguments, e.g. a bench's packages.txt) that is not installed yet.
 # Idempotent: a machine that has them all runs no apt-get at all.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 
-mapfile -t wanted < <(cat "$here"/packages/*.txt | sed 's/#.*//' | tr -s ' \t' '\n' | grep -v '^$' | sort -u)
+lists=("$@")
+[ ${#lists[@]} -gt 0 ] || lists=("$here"/packages/*.txt)
+mapfile -t wanted < <(cat "${lists[@]}" | sed 's/#.*//' | tr -s ' \t' '\n' | grep -v '^$' | sort -u)
 missing=()
 for pkg in "${wanted[@]}"; do
   status=$(dpkg-query -W -f='${db:Status-Status}' "$pkg" 2>/dev/null || true)

@@ -16,15 +16,7 @@ sizes="${SIZES:-512 4096}"
 reps="${REPS:-5}"
 score_max="${SCORE_MAX:-1024}"
 
-mapfile -t wanted < <(sed 's/#.*//' "$root/bench/quantize/packages.txt" | tr -s ' \t' '\n' | grep -v '^$')
-missing=()
-for p in "${wanted[@]}"; do
-  [ "$(dpkg-query -W -f='${db:Status-Status}' "$p" 2>/dev/null || true)" = installed ] || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  sudo=""; [ "$(id -u)" -eq 0 ] || sudo=sudo
-  $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
+bash "$root/scripts/install-deps.sh" "$root/bench/quantize/packages.txt"
 
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DPHOSPHOR_BUILD_TESTS=OFF -DPHOSPHOR_BUILD_BENCH=ON >/dev/null
 cmake --build "$build" -j2 --target quantize_peer >/dev/null

@@ -6,15 +6,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 build="${1:-$root/build-bench}"
 
-mapfile -t wanted < <(sed 's/#.*//' "$root/bench/shade/packages.txt" | tr -s ' \t' '\n' | grep -v '^$')
-missing=()
-for p in "${wanted[@]}"; do
-  [ "$(dpkg-query -W -f='${db:Status-Status}' "$p" 2>/dev/null || true)" = installed ] || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  sudo=""; [ "$(id -u)" -eq 0 ] || sudo=sudo
-  $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
+bash "$root/scripts/install-deps.sh" "$root/bench/shade/packages.txt"
 
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DPHOSPHOR_BUILD_TESTS=OFF -DPHOSPHOR_BUILD_BENCH=ON >/dev/null
 cmake --build "$build" -j2 --target shade_bench shade_llvmpipe_peer
