@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -16,7 +17,7 @@ namespace {
 Row row(const std::string& method, double psnr, double ms) {
   Row r;
   r.variant = {"quantize", method, {}};
-  r.levels = 2;
+  r.levels = {2};
   r.figures = {{"gaussian_psnr_db", psnr, "gaussian blur sigma=1.00 px, linear light, peak 1"},
                {"tone_bias", 0.01, "none: whole-image mean of linear intensity"}};
   r.timing = summarize({ms, ms * 1.1, ms * 0.9});
@@ -220,6 +221,71 @@ TEST(ReportRun, ShadingKnobsAreMeasuredAgainstAConvergedRenderOfTheSameScene) {
   EXPECT_NE(svg.find(">render light_samples=64<"), std::string::npos);
   EXPECT_NE(svg.find("<title>render shadow_map_size</title>"), std::string::npos);
   EXPECT_NE(svg.find("<title>dbs dbs_passes</title>"), std::string::npos);
+}
+
+TEST(ReportWorstComponent, LowestWhereHigherIsBetterLargestMagnitudeOtherwise) {
+  const DisplaySpec d = find_display_preset("rgb565-320x240");
+  const std::vector<std::vector<metrics::Figure>> per_channel = {
+      {{"psnr", 40.0, "c"}, {"bias", 0.002, "c"}},
+      {{"psnr", 38.0, "c"}, {"bias", -0.003, "c"}},
+      {{"psnr", 41.0, "c"}, {"bias", 0.001, "c"}}};
+  const auto worst = worst_component(per_channel, {{"psnr", true}, {"bias", false}}, d);
+  ASSERT_EQ(worst.size(), 2u);
+  EXPECT_EQ(worst[0].name, "psnr");
+  EXPECT_EQ(worst[0].value, 38.0);
+  EXPECT_EQ(worst[1].name, "bias");
+  EXPECT_EQ(worst[1].value, -0.003);  // the largest in magnitude, sign kept
+  EXPECT_NE(worst[0].viewing_condition.find("c; the worst of the colour components r, g, b"), std::string::npos);
+  // A NaN in one component is not hidden by the others.
+  const auto with_nan = worst_component({{{"psnr", 40.0, "c"}}, {{"psnr", std::nan(""), "c"}}, {{"psnr", 30.0, "c"}}},
+                                        {{"psnr", true}}, d);
+  EXPECT_TRUE(std::isnan(with_nan[0].value));
+}
+
+// On a colour display the scene is shaded in r, g, b, each channel quantized against its
+// own component's levels, and both quantizer and shading rows carry every component.
+TEST(ReportRun, ColourDisplayMeasuresEveryComponent) {
+  shade::Scene scene = shade::default_scene();
+  scene.spheres[0].triangles = 320;
+  shade::Light sun;
+  sun.kind = shade::Light::Kind::kDirectional;
+  sun.direction = {-0.4, -1.0, -0.3};
+  sun.intensity = shade::Rgb{0.9, 0.5, 0.2};  // the channels differ
+  sun.shadow = shade::ShadowKind::kMap;
+  scene.lights = {sun};
+  PipelineInput in;
+  in.scene = scene;
+  in.source_name = "coloured sun";
+  ReportOptions o;
+  o.display = find_display_preset("rgb565-320x240");
+  o.display.width = 40;
+  o.display.height = 32;
+  o.repeats = 1;
+  o.progress = false;
+  const ReportResult r = run_report(in, o);
+  size_t quantizer_rows = 0, shading_rows = 0;
+  for (const Row& row : r.rows) {
+    std::map<std::string, double> f;
+    for (const auto& fig : row.figures) f[fig.name] = fig.value;
+    if (row.variant.stage == "quantize") {
+      ++quantizer_rows;
+      EXPECT_EQ(row.levels, (std::vector<int>{32, 64, 32})) << row.variant.label();
+      ASSERT_EQ(row.figures.size(), 4u + 12u) << row.variant.label();
+      EXPECT_EQ(f.at("hvs_psnr_db"), std::min({f.at("hvs_psnr_db_r"), f.at("hvs_psnr_db_g"), f.at("hvs_psnr_db_b")}));
+    } else {
+      ++shading_rows;
+      EXPECT_TRUE(row.levels.empty());
+      ASSERT_EQ(row.figures.size(), 2u + 6u) << row.variant.label();
+      EXPECT_EQ(f.at(kShadeFigure), std::min({f.at("shade_psnr_db_r"), f.at("shade_psnr_db_g"), f.at("shade_psnr_db_b")}));
+      EXPECT_EQ(f.at("shade_rmse"), std::max({f.at("shade_rmse_r"), f.at("shade_rmse_g"), f.at("shade_rmse_b")}));
+      EXPECT_NE(f.at("shade_rmse_r"), f.at("shade_rmse_b")) << "r, g and b are rendered apart";
+    }
+  }
+  EXPECT_GT(quantizer_rows, 0u);
+  EXPECT_EQ(shading_rows, 4u);  // shadow_map_size; the scene has no distributed light
+  const auto j = nlohmann::json::parse(to_json(r));
+  EXPECT_EQ(j["rows"][0]["levels"], "32/64/32");
+  EXPECT_EQ(j["rows"][0]["component_levels"]["g"], 64);
 }
 
 TEST(ReportRun, UnknownMethodOrFigureIsAClearError) {

@@ -1,4 +1,4 @@
-add_library(phosphor_cli pipeline.cpp run_files.cpp report_runner.cpp report_files.cpp push_target.cpp)
+add_library(phosphor_cli pipeline.cpp display_figures.cpp run_files.cpp report_runner.cpp report_files.cpp push_target.cpp)
 add_library(phosphor::cli ALIAS phosphor_cli)
 target_link_libraries(phosphor_cli PUBLIC phosphor::driver phosphor::io phosphor::sim phosphor::shade
   phosphor::quantize phosphor::metrics nlohmann_json::nlohmann_json)

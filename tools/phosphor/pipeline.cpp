@@ -12,6 +12,7 @@
 #include "host/shade/renderer.h"
 #include "sim/display_model.h"
 #include "sim/screen_sequence.h"
+#include "tools/phosphor/display_figures.h"
 #include "tools/phosphor/run_files.h"
 
 namespace phosphor::cli {
@@ -68,29 +69,6 @@ Frame<float> grey_to_rgb(const Frame<float>& grey) {
   return rgb;
 }
 
-Frame<float> channel(const Frame<float>& f, int c) {
-  Frame<float> plane(f.width(), f.height(), 1);
-  for (size_t i = 0; i < plane.samples().size(); ++i) plane.samples()[i] = f.samples()[i * f.channels() + c];
-  return plane;
-}
-
-// Every figure for each colour component on its own: channel c of the original against
-// channel c of the shown light, saturated to that component's levels, in linear light.
-std::vector<metrics::Figure> colour_figures(const Frame<float>& original, const Frame<float>& shown,
-                                            const DisplaySpec& d) {
-  std::vector<metrics::Figure> figures;
-  for (int c = 0; c < d.channels(); ++c) {
-    const ColourComponent& k = d.components[c];
-    for (metrics::Figure f : metrics::all_figures(channel(original, c), channel(shown, c), k.levels,
-                                                  metrics::ViewingCondition{})) {
-      f.name += "_" + k.name;
-      f.viewing_condition += "; colour component " + k.name + " alone, linear light relative to its own peak";
-      figures.push_back(std::move(f));
-    }
-  }
-  return figures;
-}
-
 }  // namespace
 
 Frame<float> load_for_display(const std::string& path, bool linear_input, const DisplaySpec& display) {
@@ -107,9 +85,24 @@ LevelFrame quantize_for_display(const quantize::Method& method, const Frame<floa
     for (const ColourComponent& c : display.components) tables.push_back(c.levels);
     return quantize::quantize_channels(method, linear, tables, options, stats);
   }
-  const quantize::InputStats s = quantize::check_input(linear, display.levels);
+  const quantize::InputStats s = check_input_for_display(linear, display);
   if (stats) *stats = s;
   return method.run(linear, display.levels, options);
+}
+
+quantize::InputStats check_input_for_display(const Frame<float>& linear, const DisplaySpec& display) {
+  if (linear.channels() != display.channels()) {
+    throw Error(ErrorCode::kInvalidInput, "a frame of " + std::to_string(linear.channels()) + " channels for " +
+                                              display.name + ", which shows " + std::to_string(display.channels()));
+  }
+  if (!display.is_colour()) return quantize::check_input(linear, display.levels);
+  quantize::InputStats sum;
+  for (int c = 0; c < display.channels(); ++c) {
+    const quantize::InputStats s = quantize::check_input(channel_plane(linear, c), display.components[c].levels);
+    sum.below_min += s.below_min;
+    sum.above_max += s.above_max;
+  }
+  return sum;
 }
 
 Frame<float> fit_to_display(const Frame<float>& image, int width, int height) {
@@ -202,13 +195,9 @@ PipelineResult run_pipeline(const PipelineInput& in, const PipelineOptions& o) {
   }
   {
     StageTimer t(r.stages, "metrics");
-    if (d.is_colour()) {
-      r.figures = colour_figures(linear, light, d);
-      t.done("HVS-PSNR, Gaussian PSNR, tone bias, SSIM(HVS) per colour component r, g, b; linear light");
-    } else {
-      r.figures = metrics::all_figures(linear, light, d.levels, metrics::ViewingCondition{});
-      t.done("HVS-PSNR, Gaussian PSNR, tone bias, SSIM(HVS); linear light");
-    }
+    r.figures = DisplayFigures(linear, d).figures(light);
+    t.done(d.is_colour() ? "HVS-PSNR, Gaussian PSNR, tone bias, SSIM(HVS) per colour component r, g, b; linear light"
+                         : "HVS-PSNR, Gaussian PSNR, tone bias, SSIM(HVS); linear light");
   }
   {
     StageTimer t(r.stages, "write");

@@ -54,6 +54,10 @@ Frame<float> fit_to_display(const Frame<float>& image, int width, int height);
 // display; r, g, b for a colour display (a grey image then lights r = g = b).
 Frame<float> load_for_display(const std::string& path, bool linear_input, const DisplaySpec& display);
 
+// Checks the frame a method is given (NaN or infinity: Error(kInvalidInput)) and counts
+// what lies outside the display's range: each channel against its own component's levels.
+quantize::InputStats check_input_for_display(const Frame<float>& linear, const DisplaySpec& display);
+
 // The method on the display: one channel against its levels, or each colour component's
 // channel against its own LevelTable (quantize_channels). Input statistics go to `stats`.
 LevelFrame quantize_for_display(const quantize::Method& method, const Frame<float>& linear,

@@ -36,6 +36,13 @@ std::string csv_field(const std::string& s) {
   return q + "\"";
 }
 
+// "64" on a monochrome display, "32/64/32" (r/g/b) on a colour one, "" for shading rows.
+std::string levels_text(const std::vector<int>& levels) {
+  std::string s;
+  for (int l : levels) s += (s.empty() ? "" : "/") + std::to_string(l);
+  return s;
+}
+
 std::string settings_text(const Variant& v) {
   std::string s;
   for (const Setting& p : v.settings) s += (s.empty() ? "" : ";") + p.name + "=" + p.value;
@@ -92,7 +99,7 @@ std::string to_csv(const ReportResult& r) {
   out << ",time_median_ms,time_min_ms,time_max_ms,time_mad_ms,runs,mpx_per_s,threads,pareto\n";
   for (const Row& row : r.rows) {
     out << row.variant.stage << "," << csv_field(row.variant.method) << ","
-        << csv_field(settings_text(row.variant)) << "," << (row.levels > 0 ? std::to_string(row.levels) : "") << "," << r.width << ","
+        << csv_field(settings_text(row.variant)) << "," << levels_text(row.levels) << "," << r.width << ","
         << r.height;
     for (const auto& col : cols) {
       const metrics::Figure* f = find_figure(row, col.first);
@@ -130,7 +137,15 @@ std::string to_json(const ReportResult& r) {
     jr["method"] = row.variant.method;
     jr["parameters"] = json::object();
     for (const Setting& s : row.variant.settings) jr["parameters"][s.name] = s.value;
-    if (row.levels > 0) jr["levels"] = row.levels;  // shading rows are not quantized
+    // Shading rows are not quantized. A colour display's rows say "32/64/32" as the CSV
+    // does, and each component's count by name.
+    if (row.levels.size() == 1) jr["levels"] = row.levels.front();
+    if (row.levels.size() > 1) {
+      jr["levels"] = levels_text(row.levels);
+      for (size_t c = 0; c < row.levels.size() && c < r.display.components.size(); ++c) {
+        jr["component_levels"][r.display.components[c].name] = row.levels[c];
+      }
+    }
     jr["errors"] = json::array();
     for (const auto& f : row.figures) jr["errors"].push_back(figure_json(f));
     jr["time_ms"] = {{"median", row.timing.median_ms},
@@ -382,8 +397,16 @@ std::string to_svg(const ReportResult& r) {
   const DisplaySpec& d = r.display;
   s << "<text x=\"" << kLeft << "\" y=\"24\" font-size=\"16\" font-weight=\"bold\">Error against run time: "
     << xml_escape(r.source) << " on " << xml_escape(d.name) << "</text>\n";
-  s << "<text x=\"" << kLeft << "\" y=\"44\">" << d.level_count() << " levels ("
-    << to_string(d.levels.spacing()) << "), " << r.width << "×" << r.height << " px; median of "
+  std::string levels = std::to_string(d.level_count()) + " levels (" + to_string(d.levels.spacing()) + ")";
+  if (d.is_colour()) {
+    std::string names, counts;
+    for (const ColourComponent& c : d.components) {
+      names += (names.empty() ? "" : "/") + c.name;
+      counts += (counts.empty() ? "" : "/") + std::to_string(c.levels.levels());
+    }
+    levels = names + " " + counts + " levels, each channel quantized against its own component";
+  }
+  s << "<text x=\"" << kLeft << "\" y=\"44\">" << xml_escape(levels) << ", " << r.width << "×" << r.height << " px; median of "
     << r.repeats << " runs per point, " << r.threads << " thread" << (r.threads > 1 ? "s" : "")
     << ", " << xml_escape(r.cpu) << "</text>\n";
   svg_panel(s, r, "quantize", "", r.primary_figure, r.primary_higher_is_better, 110,

@@ -14,6 +14,7 @@
 #include "driver/error.h"
 #include "host/shade/renderer.h"
 #include "io/image_io.h"
+#include "tools/phosphor/display_figures.h"
 
 namespace phosphor::cli::report {
 
@@ -67,12 +68,16 @@ const std::vector<MetricDef>& quantizer_metrics() {
   return defs;
 }
 
-std::vector<metrics::Figure> shading_figures(const Frame<float>& rendered, const Frame<float>& reference,
-                                             const std::string& reference_setting) {
-  if (rendered.width() != reference.width() || rendered.height() != reference.height() ||
-      rendered.channels() != reference.channels()) {
-    throw Error(ErrorCode::kInternal, "shading figures: the render and its reference differ in size");
-  }
+const std::vector<MetricDef>& shading_metrics() {
+  static const std::vector<MetricDef> defs = {{kShadeFigure, true}, {"shade_rmse", false}};
+  return defs;
+}
+
+namespace {
+
+// shade_psnr_db and shade_rmse over every sample of the two frames.
+std::vector<metrics::Figure> sample_figures(const Frame<float>& rendered, const Frame<float>& reference,
+                                            const std::string& reference_setting) {
   double se = 0;
   for (size_t i = 0; i < rendered.samples().size(); ++i) {
     const double d = static_cast<double>(rendered.samples()[i]) - reference.samples()[i];
@@ -84,6 +89,69 @@ std::vector<metrics::Figure> shading_figures(const Frame<float>& rendered, const
   return {{kShadeFigure, mse > 0 ? 10.0 * std::log10(1.0 / mse) : std::numeric_limits<double>::infinity(),
            "none: " + against + ", peak 1"},
           {"shade_rmse", std::sqrt(mse), "none: " + against}};
+}
+
+// Every figure of a point measured per channel: as it is on a monochrome display; on a
+// colour display the worst component's figures, then each component's.
+std::vector<metrics::Figure> row_figures(const std::vector<std::vector<metrics::Figure>>& per_channel,
+                                         const std::vector<MetricDef>& defs, const DisplaySpec& display) {
+  std::vector<metrics::Figure> out;
+  if (!display.is_colour()) {
+    for (const MetricDef& m : defs) {
+      for (const metrics::Figure& f : per_channel.front()) {
+        if (f.name == m.name) out.push_back(f);
+      }
+    }
+    return out;
+  }
+  out = worst_component(per_channel, defs, display);
+  for (metrics::Figure& f : component_figures(per_channel, display)) out.push_back(std::move(f));
+  return out;
+}
+
+}  // namespace
+
+std::vector<metrics::Figure> shading_figures(const Frame<float>& rendered, const Frame<float>& reference,
+                                             const std::string& reference_setting, const DisplaySpec& display) {
+  if (rendered.width() != reference.width() || rendered.height() != reference.height() ||
+      rendered.channels() != reference.channels() || rendered.channels() != display.channels()) {
+    throw Error(ErrorCode::kInternal, "shading figures: the render and its reference differ in size");
+  }
+  std::vector<std::vector<metrics::Figure>> per_channel;
+  if (!display.is_colour()) {
+    per_channel.push_back(sample_figures(rendered, reference, reference_setting));
+  } else {
+    for (int c = 0; c < display.channels(); ++c) {
+      per_channel.push_back(sample_figures(channel_plane(rendered, c), channel_plane(reference, c), reference_setting));
+    }
+  }
+  return row_figures(per_channel, shading_metrics(), display);
+}
+
+std::vector<metrics::Figure> worst_component(const std::vector<std::vector<metrics::Figure>>& per_channel,
+                                             const std::vector<MetricDef>& defs, const DisplaySpec& display) {
+  std::string names;
+  for (const ColourComponent& c : display.components) names += (names.empty() ? "" : ", ") + c.name;
+  std::vector<metrics::Figure> out;
+  for (const MetricDef& m : defs) {
+    // NaN is worse than any number, so a broken channel is not hidden by the others.
+    auto worse = [&](const metrics::Figure& a, const metrics::Figure& b) {
+      if (std::isnan(b.value)) return false;
+      if (std::isnan(a.value)) return true;
+      return m.higher_is_better ? a.value < b.value : std::abs(a.value) > std::abs(b.value);
+    };
+    const metrics::Figure* worst = nullptr;
+    for (const std::vector<metrics::Figure>& channel : per_channel) {
+      for (const metrics::Figure& f : channel) {
+        if (f.name == m.name && (!worst || worse(f, *worst))) worst = &f;
+      }
+    }
+    if (!worst) continue;
+    out.push_back({m.name, worst->value,
+                   worst->viewing_condition + "; the worst of the colour components " + names +
+                       ", each alone, linear light relative to its own peak"});
+  }
+  return out;
 }
 
 Timing summarize(std::vector<double> ms) {
@@ -252,6 +320,7 @@ ReportResult run_report(const PipelineInput& in, const ReportOptions& o) {
                                     static_cast<int>(variants.size()) * o.repeats);
   shade::RenderOptions render_options;
   render_options.threads = o.threads;
+  render_options.colour = d.is_colour();  // r, g, b on a colour display, as `demo` renders it
 
   // The input every method sees: the shaded frame (timed over the same repeats) or the
   // decoded image fitted to the display.
@@ -268,7 +337,7 @@ ReportResult run_report(const PipelineInput& in, const ReportOptions& o) {
                              "median of " + std::to_string(o.repeats) + " runs"});
   } else {
     const auto start = Clock::now();
-    const Frame<float> image = load_linear_image(in.image_path, in.linear_image, true);
+    const Frame<float> image = load_for_display(in.image_path, in.linear_image, d);
     linear = fit_to_display(image, d.width, d.height);
     r.preparation.push_back({"load", true, elapsed_ms(start),
                              image.width() == d.width && image.height() == d.height
@@ -279,7 +348,7 @@ ReportResult run_report(const PipelineInput& in, const ReportOptions& o) {
   }
   r.width = linear.width();
   r.height = linear.height();
-  r.input_stats = quantize::check_input(linear, d.levels);
+  r.input_stats = check_input_for_display(linear, d);
 
   const auto& defs = quantizer_metrics();
   r.primary_figure = o.primary.empty() ? defs.front().name : o.primary;
@@ -306,7 +375,7 @@ ReportResult run_report(const PipelineInput& in, const ReportOptions& o) {
   // What the figures compare against, built once per input (and once per expansion factor
   // of the resolution-expanding cells): the costly filtering of the original is shared.
   std::map<int, Frame<float>> coarse_inputs;
-  std::map<int, std::unique_ptr<metrics::FigureReference>> figure_references;
+  std::map<int, std::unique_ptr<DisplayFigures>> figure_references;
   auto coarse_input = [&](int n) -> const Frame<float>& {
     auto it = coarse_inputs.find(n);
     if (it == coarse_inputs.end()) {
@@ -315,13 +384,13 @@ ReportResult run_report(const PipelineInput& in, const ReportOptions& o) {
     }
     return it->second;
   };
-  auto figure_reference = [&](int n) -> const metrics::FigureReference& {
+  auto figure_reference = [&](int n) -> const DisplayFigures& {
     auto& ref = figure_references[n];
     if (!ref) {
-      ref = std::make_unique<metrics::FigureReference>(
+      ref = std::make_unique<DisplayFigures>(
           n > 1 ? quantize::crop(quantize::expand_nearest(coarse_input(n), n), linear.width(), linear.height())
                 : linear,
-          d.levels);
+          d);
     }
     return *ref;
   };
@@ -357,7 +426,7 @@ ReportResult run_report(const PipelineInput& in, const ReportOptions& o) {
         else identical = identical && rendered == first;
         progress.step(v.label(), "run " + std::to_string(i + 1) + "/" + std::to_string(o.repeats));
       }
-      row.figures = shading_figures(first, shade_references[knob.name], reference_setting);
+      row.figures = shading_figures(first, shade_references[knob.name], reference_setting, d);
       finish_row(row, std::move(ms), identical);
       r.rows.push_back(std::move(row));
       continue;
@@ -372,7 +441,7 @@ ReportResult run_report(const PipelineInput& in, const ReportOptions& o) {
         if (k.stage == "quantize" && k.name == s.name) k.apply_quantize(qo, s.value);
       }
     }
-    row.levels = d.level_count();
+    for (int c = 0; c < d.channels(); ++c) row.levels.push_back(d.channel_levels(c).levels());
     // Resolution-expanding cells (Method::expand = n) take the scene at 1/n of the size
     // and are compared with it replicated back up, cropped to the display.
     const int n = method.expand;
@@ -382,7 +451,9 @@ ReportResult run_report(const PipelineInput& in, const ReportOptions& o) {
     bool identical = true;
     for (int i = 0; i < o.repeats; ++i) {
       const auto start = Clock::now();
-      LevelFrame levels = method.run(input, d.levels, qo);
+      // Monochrome: the method alone (the input was checked once above); colour: each
+      // channel against its own component's levels, as `quantize` does it.
+      LevelFrame levels = d.is_colour() ? quantize_for_display(method, input, d, qo) : method.run(input, d.levels, qo);
       if (n > 1) levels = quantize::crop(levels, linear.width(), linear.height());
       ms.push_back(elapsed_ms(start));
       if (i == 0) first = std::move(levels);
@@ -396,21 +467,18 @@ ReportResult run_report(const PipelineInput& in, const ReportOptions& o) {
                                             std::to_string(linear.width()) + "x" +
                                             std::to_string(linear.height()) + " input");
     }
-    for (uint8_t k : first.samples()) {
-      if (k >= d.level_count()) {
-        throw Error(ErrorCode::kInternal, "method " + v.method + " produced level " +
-                                              std::to_string(k) + " on a display of " +
-                                              std::to_string(d.level_count()) + " levels");
+    for (size_t i = 0; i < first.samples().size(); ++i) {
+      const int c = static_cast<int>(i % d.channels());
+      const uint8_t k = first.samples()[i];
+      if (k >= d.channel_levels(c).levels()) {
+        throw Error(ErrorCode::kInternal, "method " + v.method + " produced level " + std::to_string(k) +
+                                              (d.is_colour() ? " in component " + d.components[c].name : "") +
+                                              " on a display of " + std::to_string(d.channel_levels(c).levels()) +
+                                              " levels");
       }
     }
     finish_row(row, std::move(ms), identical);
-    const std::vector<metrics::Figure> figures =
-        figure_reference(n).figures(metrics::displayed_intensity(first, d.levels));
-    for (const MetricDef& m : defs) {
-      for (const metrics::Figure& f : figures) {
-        if (f.name == m.name) row.figures.push_back(f);
-      }
-    }
+    row.figures = row_figures(figure_reference(n).per_channel(shown_light(first, d)), defs, d);
     r.rows.push_back(std::move(row));
   }
   progress.finish();

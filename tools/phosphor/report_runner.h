@@ -61,15 +61,28 @@ struct MetricDef {
 };
 // The figures a quantizer row carries, in CSV order, the first being the one the SVG plots
 // unless ReportOptions::primary names another: gaussian_psnr_db, hvs_psnr_db (Näsänen,
-// S = 3000), ssim_hvs, tone_bias. They are computed by one metrics::FigureReference per
-// input (the original's filtered forms once), each displayed frame filtered once.
+// S = 3000), ssim_hvs, tone_bias. They are computed by one DisplayFigures per input (the
+// original's filtered forms once), each displayed frame filtered once. On a colour display
+// a row carries these four as its worst colour component has them (worst_component), then
+// the same four for each component (gaussian_psnr_db_r, …, tone_bias_b), as `quantize`
+// reports them.
 const std::vector<MetricDef>& quantizer_metrics();
 
 // The figures a shading row carries: intensity.pfm against the converged render, per
-// pixel in linear light (RMSE, and PSNR with peak 1 = the display's I_max).
+// pixel in linear light (RMSE, and PSNR with peak 1 = the display's I_max); on a colour
+// display per component too, as for quantizer rows.
 inline constexpr const char* kShadeFigure = "shade_psnr_db";
+const std::vector<MetricDef>& shading_metrics();
 std::vector<metrics::Figure> shading_figures(const Frame<float>& rendered, const Frame<float>& reference,
-                                             const std::string& reference_setting);
+                                             const std::string& reference_setting,
+                                             const DisplaySpec& display);
+
+// One headline figure per figure of `defs` for a point measured per colour component: the
+// value of the component that does worst (the lowest where higher is better, otherwise the
+// largest in magnitude), the viewing condition saying so. `per_channel` holds each
+// channel's figures under their plain names.
+std::vector<metrics::Figure> worst_component(const std::vector<std::vector<metrics::Figure>>& per_channel,
+                                             const std::vector<MetricDef>& defs, const DisplaySpec& display);
 
 struct Timing {
   std::vector<double> milliseconds;  // every run, in order
@@ -84,7 +97,9 @@ Timing summarize(std::vector<double> milliseconds);
 
 struct Row {
   Variant variant;
-  int levels = 0;  // of the display; 0 for shading rows (nothing is quantized)
+  // Levels of each channel quantized: the display's, or each colour component's (r, g, b);
+  // empty for shading rows (nothing is quantized).
+  std::vector<int> levels;
   std::vector<metrics::Figure> figures;
   Timing timing;
   double megapixels_per_second = 0.0;
