@@ -3,7 +3,11 @@
 //   quality_table DIR [--levels 2|4] [--methods a,b,c] [--passes N] [--warmup R] [--per-image 1] [--rounding-bias N]
 // DIR holds the reference's eight test images (Debian's python3-skimage ships them in
 // .../skimage/data): camera, astronaut, moon, coins, brick, grass, coffee, chelsea.
-// Colour images become luminance in linear light (Rec. 709 weights).
+// Colour images become grey as the reference's baselines made them (halftoning.md §3:
+// skimage's rgb2gray luma, 0.2125 R + 0.7154 G + 0.0721 B on the sRGB codes, stored as an
+// 8-bit code, then decoded), so the figures compare with its table. This differs from
+// phosphor's own colour-to-grey (luminance in linear light, load_linear_image) on the
+// three colour images only; the grey ones decode the same.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -24,6 +28,26 @@
 using namespace phosphor;
 
 namespace {
+
+Frame<float> load_reference_grey(const std::string& path) {
+  const RawImage raw = read_png(path);
+  const Frame<uint16_t>& codes = raw.samples;
+  if (codes.channels() != 1 && codes.channels() != 3) {
+    throw Error(ErrorCode::kInvalidInput, path + ": has " + std::to_string(codes.channels()) +
+                                              " channels; the test images are grey or RGB without alpha");
+  }
+  Frame<float> out(codes.width(), codes.height(), 1);
+  for (int y = 0; y < codes.height(); ++y) {
+    for (int x = 0; x < codes.width(); ++x) {
+      double code = codes.at(x, y, 0);
+      if (codes.channels() == 3) {
+        code = std::round(0.2125 * codes.at(x, y, 0) + 0.7154 * codes.at(x, y, 1) + 0.0721 * codes.at(x, y, 2));
+      }
+      out.at(x, y) = static_cast<float>(srgb_to_linear(code / raw.maxval));
+    }
+  }
+  return out;
+}
 
 // The tone bias that showing only N²(L−1)+1 tones costs by itself, whatever the pattern:
 // each pixel's (or each N×N block's mean) intensity rounded to the nearest of N² steps
@@ -105,7 +129,7 @@ int main(int argc, char** argv) {
   try {
     std::vector<Frame<float>> images;
     for (const char* name : {"camera", "astronaut", "moon", "coins", "brick", "grass", "coffee", "chelsea"}) {
-      images.push_back(load_linear_image(dir + "/" + name + ".png", false, true));
+      images.push_back(load_reference_grey(dir + "/" + name + ".png"));
     }
     std::printf("levels %d (intensities", levels);
     for (double v : table.intensities()) std::printf(" %.4f", v);

@@ -40,22 +40,18 @@ std::vector<double> gaussian_kernel(double sigma, int radius) {
   return k;
 }
 
-enum class Edge { kClamp, kWrap };
+int wrapped(int i, int n) { return ((i % n) + n) % n; }
 
-int edge_index(int i, int n, Edge edge) {
-  return edge == Edge::kClamp ? std::clamp(i, 0, n - 1) : ((i % n) + n) % n;
-}
-
-// Separable convolution with a (2r+1)-tap kernel, in double: rows through a padded copy,
-// then columns as whole-row multiply-adds (contiguous, vectorised).
+// Separable circular convolution with a (2r+1)-tap kernel, in double: rows through a
+// padded copy, then columns as whole-row multiply-adds (contiguous, vectorised).
 template <typename T>
-Frame<double> blur(const Frame<T>& f, const std::vector<double>& k, Edge edge) {
+Frame<double> blur(const Frame<T>& f, const std::vector<double>& k) {
   const int w = f.width(), h = f.height(), r = static_cast<int>(k.size() / 2);
   Frame<double> tmp(w, h, 1), out(w, h, 1);
   std::vector<double> padded(static_cast<size_t>(w) + 2 * r);
   for (int y = 0; y < h; ++y) {
     const T* src = f.row(y);
-    for (int i = 0; i < w + 2 * r; ++i) padded[i] = src[edge_index(i - r, w, edge)];
+    for (int i = 0; i < w + 2 * r; ++i) padded[i] = src[wrapped(i - r, w)];
     double* __restrict dst = tmp.row(y);
     for (int i = 0; i <= 2 * r; ++i) {
       const double kv = k[i];
@@ -66,7 +62,7 @@ Frame<double> blur(const Frame<T>& f, const std::vector<double>& k, Edge edge) {
   for (int y = 0; y < h; ++y) {
     double* __restrict dst = out.row(y);
     for (int i = -r; i <= r; ++i) {
-      const double* src = tmp.row(edge_index(y + i, h, edge));
+      const double* src = tmp.row(wrapped(y + i, h));
       const double kv = k[i + r];
       for (int x = 0; x < w; ++x) dst[x] += kv * src[x];
     }
@@ -114,7 +110,7 @@ Figure bias_figure(const Frame<float>& saturated, const Frame<float>& displayed)
 int gaussian_radius(double sigma) { return std::max(1, static_cast<int>(std::ceil(3 * sigma))); }
 
 std::string gaussian_condition(double sigma) {
-  return "gaussian blur sigma=" + std::to_string(sigma).substr(0, 4) + " px, linear light, peak 1";
+  return "gaussian blur sigma=" + std::to_string(sigma).substr(0, 4) + " px, circular boundary, linear light, peak 1";
 }
 
 }  // namespace
@@ -128,8 +124,8 @@ Figure gaussian_psnr(const Frame<float>& original, const Frame<float>& displayed
                      double sigma) {
   check_same_size(original, displayed, "gaussian_psnr");
   const std::vector<double> k = gaussian_kernel(sigma, gaussian_radius(sigma));
-  const Frame<double> a = blur(saturate(original, t), k, Edge::kClamp);
-  const Frame<double> b = blur(displayed, k, Edge::kClamp);
+  const Frame<double> a = blur(saturate(original, t), k);
+  const Frame<double> b = blur(displayed, k);
   return {"gaussian_psnr_db", psnr_of(mean_squared_difference(a, b)), gaussian_condition(sigma)};
 }
 
@@ -157,7 +153,7 @@ FigureReference::FigureReference(const Frame<float>& original, const LevelTable&
       height_(original.height()),
       viewing_(viewing),
       sigma_(gaussian_sigma),
-      psf_(nasanen_psf(viewing)) {
+      eye_(original.width(), original.height(), viewing) {
   if (original.channels() != 1) {
     throw Error(ErrorCode::kInvalidInput, "error figures: the original has " + std::to_string(original.channels()) +
                                               " channels; they compare single-channel intensity frames");
@@ -167,12 +163,12 @@ FigureReference::FigureReference(const Frame<float>& original, const LevelTable&
                 "gaussian_psnr: sigma " + std::to_string(gaussian_sigma) + " px is outside (0, 64]");
   }
   saturated_ = saturate(original, table);
-  blurred_ = blur(saturated_, gaussian_kernel(sigma_, gaussian_radius(sigma_)), Edge::kClamp);
-  seen_ = filter_exact(saturated_, psf_);
-  seen_mean_ = blur(seen_, ssim_window(), Edge::kWrap);
+  blurred_ = blur(saturated_, gaussian_kernel(sigma_, gaussian_radius(sigma_)));
+  seen_ = eye_.see(saturated_);
+  seen_mean_ = blur(seen_, ssim_window());
   Frame<double> squared = seen_;
   for (double& v : squared.samples()) v *= v;
-  seen_sq_mean_ = blur(squared, ssim_window(), Edge::kWrap);
+  seen_sq_mean_ = blur(squared, ssim_window());
 }
 
 void FigureReference::check(const Frame<float>& displayed, const char* what) const {
@@ -186,7 +182,7 @@ Figure FigureReference::tone_bias(const Frame<float>& displayed) const {
 
 Figure FigureReference::gaussian_psnr(const Frame<float>& displayed) const {
   check(displayed, "gaussian_psnr");
-  const Frame<double> b = blur(displayed, gaussian_kernel(sigma_, gaussian_radius(sigma_)), Edge::kClamp);
+  const Frame<double> b = blur(displayed, gaussian_kernel(sigma_, gaussian_radius(sigma_)));
   return {"gaussian_psnr_db", psnr_of(mean_squared_difference(blurred_, b)), gaussian_condition(sigma_)};
 }
 
@@ -200,9 +196,9 @@ Figure FigureReference::ssim_seen(const Frame<double>& y) const {
     yy.samples()[i] = y.samples()[i] * y.samples()[i];
     xy.samples()[i] = seen_.samples()[i] * y.samples()[i];
   }
-  const Frame<double> my = blur(y, ssim_window(), Edge::kWrap);
-  const Frame<double> myy = blur(yy, ssim_window(), Edge::kWrap);
-  const Frame<double> mxy = blur(xy, ssim_window(), Edge::kWrap);
+  const Frame<double> my = blur(y, ssim_window());
+  const Frame<double> myy = blur(yy, ssim_window());
+  const Frame<double> mxy = blur(xy, ssim_window());
   const double c1 = 0.01 * 0.01, c2 = 0.03 * 0.03;
   double sum = 0;
   for (size_t i = 0; i < y.samples().size(); ++i) {
@@ -217,17 +213,17 @@ Figure FigureReference::ssim_seen(const Frame<double>& y) const {
 
 Figure FigureReference::hvs_psnr(const Frame<float>& displayed) const {
   check(displayed, "hvs_psnr");
-  return hvs_psnr_seen(filter_exact(displayed, psf_));
+  return hvs_psnr_seen(eye_.see(displayed));
 }
 
 Figure FigureReference::ssim_hvs(const Frame<float>& displayed) const {
   check(displayed, "ssim_hvs");
-  return ssim_seen(filter_exact(displayed, psf_));
+  return ssim_seen(eye_.see(displayed));
 }
 
 std::vector<Figure> FigureReference::figures(const Frame<float>& displayed) const {
   check(displayed, "error figures");
-  const Frame<double> seen = filter_exact(displayed, psf_);
+  const Frame<double> seen = eye_.see(displayed);
   return {hvs_psnr_seen(seen), gaussian_psnr(displayed), tone_bias(displayed), ssim_seen(seen)};
 }
 

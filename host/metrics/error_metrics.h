@@ -23,17 +23,19 @@ Frame<float> displayed_intensity(const LevelFrame& levels, const LevelTable& tab
 
 // Mean of (displayed - original), original saturated to the display's range.
 Figure tone_bias(const Frame<float>& original, const Frame<float>& displayed, const LevelTable& table);
-// PSNR (peak 1.0) after blurring both images with a Gaussian of sigma pixels.
+// PSNR (peak 1.0) after blurring both images with a Gaussian of sigma pixels (2·ceil(3σ)+1
+// taps, normalised, circular boundary as the reference's baselines).
 Figure gaussian_psnr(const Frame<float>& original, const Frame<float>& displayed,
                      const LevelTable& table, double sigma = 1.0);
 
 // HVS-PSNR = 10·log10(1 / mean((h * (x − y))²)): the error the eye sees, h the Näsänen
-// PSF at the viewing condition, x the original saturated to the display's range, both in
-// linear light, circular boundary.
+// filter at the viewing condition (EyeFilter: applied on the DFT grid, H(0) = 1, so a
+// circular convolution over the whole frame), x the original saturated to the display's
+// range, both in linear light.
 Figure hvs_psnr(const Frame<float>& original, const Frame<float>& displayed, const LevelTable& table,
                 const ViewingCondition& viewing = {});
 // SSIM (Wang et al. 2004: 11×11 Gaussian window σ = 1.5, C1 = (0.01)², C2 = (0.03)², peak 1)
-// between the two images after both are filtered by the eye (Näsänen PSF): on raw
+// between the two images after both are filtered by the eye (EyeFilter): on raw
 // halftones SSIM measures dot noise, not the picture.
 Figure ssim_hvs(const Frame<float>& original, const Frame<float>& displayed, const LevelTable& table,
                 const ViewingCondition& viewing = {});
@@ -45,8 +47,8 @@ std::vector<Figure> all_figures(const Frame<float>& original, const Frame<float>
 // of a report on the same frame). What depends only on the original — saturated to the
 // display's range, blurred, seen through the eye and SSIM's window means — is computed
 // once here; figures() filters each displayed frame once for all four. The functions
-// above are this with one frame. Filtering is in double precision (vision_filter.h's
-// filter_exact), so the HVS error h*x − h*y is exact to rounding.
+// above are this with one frame. Filtering is in double precision, so the HVS error
+// h*x − h*y is exact to rounding.
 class FigureReference {
  public:
   // Throws Error(kInvalidInput) for a frame that is not single-channel or a bad viewing
@@ -70,9 +72,9 @@ class FigureReference {
   int width_ = 0, height_ = 0;
   ViewingCondition viewing_;
   double sigma_ = 1.0;
-  Psf psf_;
+  EyeFilter eye_;
   Frame<float> saturated_;      // the original clamped to [I_0, I_{L-1}]
-  Frame<double> blurred_;       // saturated_ through the Gaussian (clamped edges)
+  Frame<double> blurred_;       // saturated_ through the Gaussian (circular)
   Frame<double> seen_;          // saturated_ through the eye (circular)
   Frame<double> seen_mean_;     // SSIM window mean of seen_
   Frame<double> seen_sq_mean_;  // SSIM window mean of seen_²

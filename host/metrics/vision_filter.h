@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "driver/frame.h"
+#include "host/metrics/fourier.h"
 
 namespace phosphor::metrics {
 
@@ -19,14 +20,40 @@ struct ViewingCondition {
   std::string describe() const;
 };
 
-// The spatial PSF: the 2-D inverse Fourier transform of exp(-|f|/β) is
-// p(r) ∝ (a² + r²)^(-3/2) with a = 1/(2πβ), β = (c·ln L + d)·180/(π·S) cycles/pixel
-// (a = 1.61 px at S = 3000), scaled as H(0) = 1 asks: p(r) = a/(2π)·(a² + r²)^(-3/2).
-// Sampled at integer offsets on a (2r+1)² square, r = round(5a) (8 at S = 3000, so
-// 17×17). The truncation keeps 83 % of the PSF's mass (its tails fall as 1/r³) and the
-// weights are deliberately not renormalised: this is the sampled model the reference
-// baselines and the goals were measured with, so the figures compare. A flat
-// offset d is therefore seen as 0.83·d.
+// The eye's filter as the metrics apply it: H(f) = exp(-f̃ / (c·ln L + d)) normalised to
+// H(0) = 1, f̃ = f·S·π/180 cycles/degree for f in cycles/pixel, multiplied onto the frame's
+// discrete Fourier transform. That is a circular convolution over the whole frame with the
+// exact periodic PSF: no truncation, a flat field is seen unchanged, and a cosine of k
+// cycles across the frame is scaled by exactly H(k/width). This is the reference's
+// definition (halftoning.md §2.3), which its baselines and the goals were measured
+// with (its per-image figures for camera and moon agree to the printed 0.1 dB).
+double nasanen_transfer(double cycles_per_pixel, const ViewingCondition& viewing);
+
+class EyeFilter {
+ public:
+  // Throws Error(kInvalidInput) for a bad viewing condition or an empty size.
+  EyeFilter(int width, int height, const ViewingCondition& viewing = {});
+  int width() const { return along_x_.size(); }
+  int height() const { return along_y_.size(); }
+  // What the eye sees of a single-channel frame of this filter's size, in double precision.
+  Frame<double> see(const Frame<float>& frame) const;
+  Frame<double> see(const Frame<double>& frame) const;
+
+ private:
+  template <typename T>
+  Frame<double> apply(const Frame<T>& frame) const;
+
+  Dft along_x_, along_y_;      // lengths width and height
+  std::vector<double> gain_;   // H at each DFT bin, row-major height × width
+};
+
+// The spatial PSF of the same model for DBS, which needs a small kernel: the 2-D inverse
+// Fourier transform of exp(-|f|/β) is p(r) ∝ (a² + r²)^(-3/2) with a = 1/(2πβ),
+// β = (c·ln L + d)·180/(π·S) cycles/pixel (a = 1.61 px at S = 3000), scaled as H(0) = 1
+// asks: p(r) = a/(2π)·(a² + r²)^(-3/2). Sampled at integer offsets on a (2r+1)² square,
+// r = round(5a) (8 at S = 3000, so 17×17). The truncation keeps 83 % of the PSF's mass
+// (its tails fall as 1/r³) and the weights are not renormalised. The error figures do not
+// use it (EyeFilter above is the metric).
 struct Psf {
   int radius = 0;
   std::vector<float> weights;  // (2r+1)², row-major, weights[(dy + r)(2r+1) + dx + r]
@@ -38,14 +65,5 @@ struct Psf {
   float at(int dx, int dy) const { return weights[(dy + radius) * (2 * radius + 1) + dx + radius]; }
 };
 Psf nasanen_psf(const ViewingCondition& viewing);
-
-// Circular (wrap-around) 2-D convolution of a single-channel frame with the PSF.
-Frame<float> filter(const Frame<float>& frame, const Psf& psf);
-// The same in double precision (summed in double, stored in double), for figures that
-// subtract two filtered frames: the one implementation behind filter() and the metrics.
-// The PSF must be symmetric in dx, dy (every nasanen_psf is; another is Error(kInvalidInput)):
-// rows ±dy and then columns ±dx are added before weighting, (r+1)² multiplies a pixel.
-Frame<double> filter_exact(const Frame<float>& frame, const Psf& psf);
-Frame<double> filter_exact(const Frame<double>& frame, const Psf& psf);
 
 }  // namespace phosphor::metrics

@@ -5,4 +5,4 @@ phosphor_test(quantize_test
   SOURCES ordered_test.cpp cells_test.cpp error_diffusion_test.cpp quantizer_test.cpp dbs_test.cpp
     variable_diffusion_test.cpp ordered_packed_test.cpp
   LIBS phosphor::quantize)
-phosphor_test(metrics_test SOURCES error_metrics_test.cpp vision_filter_test.cpp LIBS phosphor::metrics)
+phosphor_test(metrics_test SOURCES error_metrics_test.cpp fourier_test.cpp vision_filter_test.cpp LIBS phosphor::metrics)

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <vector>
 
 #include "driver/error.h"
@@ -43,8 +44,8 @@ TEST(Metrics, DisplayedIntensityLooksUpTheTable) {
 }
 
 
-// The figures written out the slow, obvious way in double precision: direct 2-D sums, no
-// symmetry, no caching. FigureReference must agree with them to rounding.
+// The figures written out the slow, obvious way in double precision: the DFT and the 2-D
+// sums by their definitions, no symmetry, no caching. FigureReference must agree with them to rounding.
 struct Direct {
   static std::vector<double> saturated(const Frame<float>& f, const LevelTable& t) {
     std::vector<double> out;
@@ -52,16 +53,32 @@ struct Direct {
     return out;
   }
   static int wrap(int i, int n) { return ((i % n) + n) % n; }
-  static std::vector<double> psf_filter(const std::vector<double>& f, int w, int h, const Psf& psf) {
-    std::vector<double> out(f.size());
-    const int r = psf.radius;
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x) {
-        double acc = 0;
-        for (int dy = -r; dy <= r; ++dy)
-          for (int dx = -r; dx <= r; ++dx) acc += double(psf.at(dx, dy)) * f[wrap(y + dy, h) * w + wrap(x + dx, w)];
-        out[y * w + x] = acc;
+  // The Näsänen filter on the DFT grid: the transform by its definition (each axis in
+  // turn), times H(f) = exp(-|f|/β), and back.
+  static void dft_axis(std::vector<std::complex<double>>& f, int w, int h, bool along_x, double sign) {
+    const int n = along_x ? w : h, lines = along_x ? h : w;
+    for (int line = 0; line < lines; ++line) {
+      std::vector<std::complex<double>> in(n), out(n);
+      for (int i = 0; i < n; ++i) in[i] = along_x ? f[line * w + i] : f[i * w + line];
+      for (int k = 0; k < n; ++k)
+        for (int j = 0; j < n; ++j) out[k] += in[j] * std::polar(1.0, sign * 2 * M_PI * ((j * k) % n) / n);
+      for (int i = 0; i < n; ++i) (along_x ? f[line * w + i] : f[i * w + line]) = out[i] / (sign > 0 ? double(n) : 1.0);
+    }
+  }
+  static std::vector<double> eye_filter(const std::vector<double>& f, int w, int h) {
+    const double beta = (0.525 * std::log(11.0) + 3.91) * 180.0 / (M_PI * 3000.0);
+    std::vector<std::complex<double>> c(f.begin(), f.end());
+    dft_axis(c, w, h, true, -1);
+    dft_axis(c, w, h, false, -1);
+    for (int ky = 0; ky < h; ++ky)
+      for (int kx = 0; kx < w; ++kx) {
+        const double fx = (kx <= w / 2 ? kx : kx - w) / double(w), fy = (ky <= h / 2 ? ky : ky - h) / double(h);
+        c[ky * w + kx] *= std::exp(-std::sqrt(fx * fx + fy * fy) / beta);
       }
+    dft_axis(c, w, h, false, +1);
+    dft_axis(c, w, h, true, +1);
+    std::vector<double> out(f.size());
+    for (size_t i = 0; i < f.size(); ++i) out[i] = c[i].real();
     return out;
   }
   static std::vector<double> gauss2d(const std::vector<double>& f, int w, int h, double sigma, int r, bool wraps) {
@@ -94,14 +111,13 @@ struct Direct {
   // hvs_psnr_db, gaussian_psnr_db, tone_bias, ssim_hvs
   static std::vector<double> figures(const Frame<float>& o, const Frame<float>& d, const LevelTable& t) {
     const int w = o.width(), h = o.height();
-    const Psf psf = nasanen_psf({});
     const std::vector<double> so = saturated(o, t), sd = of(d);
     std::vector<double> diff(so.size());
     for (size_t i = 0; i < so.size(); ++i) diff[i] = so[i] - sd[i];
-    const std::vector<double> seen_diff = psf_filter(diff, w, h, psf), zero(so.size(), 0.0);
+    const std::vector<double> seen_diff = eye_filter(diff, w, h), zero(so.size(), 0.0);
     double bias = 0;
     for (size_t i = 0; i < so.size(); ++i) bias += sd[i] - so[i];
-    const std::vector<double> x = psf_filter(so, w, h, psf), y = psf_filter(sd, w, h, psf);
+    const std::vector<double> x = eye_filter(so, w, h), y = eye_filter(sd, w, h);
     std::vector<double> xx(x.size()), yy(x.size()), xy(x.size());
     for (size_t i = 0; i < x.size(); ++i) xx[i] = x[i] * x[i], yy[i] = y[i] * y[i], xy[i] = x[i] * y[i];
     const auto mx = gauss2d(x, w, h, 1.5, 5, true), my = gauss2d(y, w, h, 1.5, 5, true);
@@ -112,7 +128,7 @@ struct Direct {
       const double vx = mxx[i] - mx[i] * mx[i], vy = myy[i] - my[i] * my[i], cxy = mxy[i] - mx[i] * my[i];
       ssim += ((2 * mx[i] * my[i] + 1e-4) * (2 * cxy + 9e-4)) / ((mx[i] * mx[i] + my[i] * my[i] + 1e-4) * (vx + vy + 9e-4));
     }
-    return {psnr(seen_diff, zero), psnr(gauss2d(so, w, h, 1.0, 3, false), gauss2d(sd, w, h, 1.0, 3, false)),
+    return {psnr(seen_diff, zero), psnr(gauss2d(so, w, h, 1.0, 3, true), gauss2d(sd, w, h, 1.0, 3, true)),
             bias / so.size(), ssim / so.size()};
   }
 };
