@@ -2,8 +2,8 @@
 // llvmpipe (EGL surfaceless + FBO, a GLSL fragment shader of the same equations: ambient
 // k_d·I_a, I_p/(d + d0), Lambert, Phong R·V with the stable cosⁿ form), in one process,
 // interleaved. Before timing, both images must agree within 1 LSB of 8-bit linear output on
-// the pixels both cover. Prints min/median per frame (ours includes handing back the frame,
-// theirs includes glFinish + glReadPixels) and the ratio of medians.
+// the pixels both cover. Prints min/median per frame (ours includes writing the finished frame
+// into the caller's buffer, theirs glFinish + glReadPixels into one) and the ratio of medians.
 //
 //   shade_llvmpipe_peer [runs]      (LP_NUM_THREADS unset = llvmpipe's default)
 #define GL_GLEXT_PROTOTYPES 1
@@ -231,7 +231,8 @@ bool compare_and_time(const char* name, const Scene& s, int w, int h, int runs) 
   phosphor::shade::Renderer ours(s);
   phosphor::shade::RenderOptions o;
   o.colour = true;
-  phosphor::Frame<float> img = ours.render(w, h, o);
+  phosphor::Frame<float> img;
+  ours.render_into(img, w, h, o);
   gl.frame();
   // Quality gate: 1 LSB of 8-bit linear output where both drew a surface.
   int worst = 0;
@@ -255,13 +256,13 @@ bool compare_and_time(const char* name, const Scene& s, int w, int h, int runs) 
   }
   const bool agree = worst <= 1 && coverage_differs * 1000 <= both;
   for (int i = 0; i < 3; ++i) {  // warm-up
-    ours.render(w, h, o);
+    ours.render_into(img, w, h, o);
     gl.frame();
   }
   std::vector<double> t_ours, t_peer;
   for (int i = 0; i < runs; ++i) {
     auto a = std::chrono::steady_clock::now();
-    img = ours.render(w, h, o);
+    ours.render_into(img, w, h, o);
     auto b = std::chrono::steady_clock::now();
     gl.frame();
     auto c = std::chrono::steady_clock::now();

@@ -15,13 +15,15 @@ void frames(benchmark::State& state, const shade::Scene& scene, bool forced, boo
   o.force_all_features = forced;
   o.threads = threads;
   shade::Renderer warm(scene);
-  warm.render(w, h, o);  // geometry and shadow data are built once per Renderer
+  Frame<float> frame;
+  warm.render_into(frame, w, h, o);  // geometry and shadow data are built once per Renderer
   for (auto _ : state) {
     if (cold) {
       shade::Renderer r(scene);
       benchmark::DoNotOptimize(r.render(w, h, o));
     } else {
-      benchmark::DoNotOptimize(warm.render(w, h, o));
+      warm.render_into(frame, w, h, o);  // the frame is reused, as by a caller drawing an animation
+      benchmark::DoNotOptimize(frame.samples().data());
     }
   }
   state.counters["Mpix/s"] = benchmark::Counter(static_cast<double>(w) * h, benchmark::Counter::kIsIterationInvariantRate);

@@ -25,6 +25,14 @@ double cpu_ms() {
   return (u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3 + (u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-3;
 }
 
+// FNV-1a over the frame's bytes: equal digests across builds or revisions mean bit-identical output.
+uint64_t digest(const phosphor::Frame<float>& f) {
+  uint64_t h = 1469598103934665603ull;
+  const auto* p = reinterpret_cast<const unsigned char*>(f.samples().data());
+  for (size_t i = 0; i < f.samples().size() * sizeof(float); ++i) h = (h ^ p[i]) * 1099511628211ull;
+  return h;
+}
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v.empty() ? 0.0 : v[v.size() / 2];
@@ -57,16 +65,19 @@ int main(int argc, char** argv) {
       return 2;
     }
     shade::Renderer r(scene);
-    r.render(w, h, o);  // builds geometry and shadow data
+    Frame<float> f;
+    r.render_into(f, w, h, o);  // builds geometry and shadow data
     std::map<std::string, std::vector<double>> stage;
     std::vector<double> wall, cpu;
+    uint64_t last_digest = 0;
     for (int i = 0; i < frames; ++i) {
       shade::RenderStats st;
       const double c0 = cpu_ms();
       const auto t0 = std::chrono::steady_clock::now();
-      const Frame<float> f = r.render(w, h, o, &st);
+      r.render_into(f, w, h, o, &st);
       wall.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       cpu.push_back(cpu_ms() - c0);
+      if (i == frames - 1) last_digest = digest(f);
       for (const auto& s : st.stages) {
         if (s.ran) stage[s.name].push_back(s.milliseconds);
       }
@@ -75,6 +86,7 @@ int main(int argc, char** argv) {
                 name.c_str(), w, h, frames, o.threads, o.force_all_features ? ", forced all features" : "", median(wall),
                 *std::min_element(wall.begin(), wall.end()), median(cpu));
     for (const auto& [n, t] : stage) std::printf("  %-14s %8.2f ms\n", n.c_str(), median(t));
+    std::printf("  frame digest   %016llx\n", static_cast<unsigned long long>(last_digest));
   } catch (const Error& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 1;

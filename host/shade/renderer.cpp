@@ -219,54 +219,108 @@ size_t shade_frame(const ShadeJob& job) {
   return total;
 }
 
+// A transparent fragment in front of the opaque surface at its pixel, waiting to be shaded.
+struct TransparentFragment {
+  uint32_t pixel;  // y·width + x
+  uint32_t triangle;
+  float b1, b2;
+};
+constexpr uint32_t kOwnPixel = 0xffffffffu;  // I_b is what the pixel holds so far (no refraction shift)
+
+// Working memory of the transparent pass, kept by the Renderer across frames.
+struct TransparentScratch {
+  std::vector<std::pair<double, uint32_t>> order;           // depth-sort keys
+  std::vector<uint32_t> sorted;                             // triangles, farthest first
+  std::vector<std::vector<TransparentFragment>> per_tile;  // each tile's fragments in blend order
+  std::vector<TransparentFragment> fragments;               // every tile's, tile after tile
+  std::vector<size_t> tile_start;                           // per tile into `fragments`, plus the end
+  std::vector<Rgb> colour;                                  // I_t per fragment (grey kernels use .r)
+  std::vector<uint32_t> source;                             // pixel I_b comes from, or kOwnPixel
+  Frame<float> behind;                                      // the opaque image, for shifted paths
+};
+
 struct BlendJob {
   const Prepared* scene;
   const VisibilityBuffer* vb;
   const RasterJob* raster;
   Frame<float>* out;
   glm::dvec3 right, up;
+  TransparentScratch* scratch;
 };
 
-// The depth-sorted transparent pass: I = r·I_t + (1 − r)·I_b, back to front. Tiles run
-// in parallel; at each pixel the fragments still blend in sorted order.
+// The depth-sorted transparent pass: I = r·I_t + (1 − r)·I_b, back to front. Three steps, so
+// that the costly one balances across threads however few tiles the transparent surfaces
+// cover: collect the visible fragments per tile (in blend order), shade all of them in
+// even chunks, then blend each tile's fragments in order (tiles own their pixels).
 template <uint32_t F>
 size_t blend_transparent(const BlendJob& job, size_t& fragments) {
   Frame<float>& out = *job.out;
+  TransparentScratch& ts = *job.scratch;
   bool shifts = false;
   for (const PreparedMaterial& m : job.scene->materials) shifts = shifts || m.refraction_shift != 0.0;
-  Frame<float> behind;  // opaque image: what a shifted (refracted) path sees
-  if (shifts) behind = out;
+  if (shifts) ts.behind = out;  // opaque image: what a shifted (refracted) path sees
   const int tiles = tile_count(out.width(), out.height());
-  std::vector<size_t> replaced(tiles, 0), blended(tiles, 0);
   const Geometry& g = *job.scene->geometry;
+  const VisibilityBuffer& vb = *job.vb;
+
+  ts.per_tile.resize(tiles);
+  for (auto& t : ts.per_tile) t.clear();
   for_each_fragment(*job.raster, out.width(), out.height(), [&](const Fragment& f) {
-    const size_t i = job.vb->index(f.x, f.y);
-    if (!(f.key > job.vb->depth[i])) return;  // hidden by an opaque surface
-    ++blended[f.tile];
-    glm::dvec3 n;
-    const auto it = Kernel<F>::shade(*job.scene, f.triangle, f.b1, f.b2, &n);
-    const PreparedMaterial& m = job.scene->materials[g.objects[g.triangle_object[f.triangle]].material];
-    int bx = f.x, by = f.y;
-    const Frame<float>* source = &out;
-    if (m.refraction_shift != 0.0) {
-      const double h = out.height();
-      bx = std::clamp(static_cast<int>(std::lround(f.x + m.refraction_shift * h * glm::dot(n, job.right))), 0, out.width() - 1);
-      by = std::clamp(static_cast<int>(std::lround(f.y - m.refraction_shift * h * glm::dot(n, job.up))), 0, out.height() - 1);
-      source = &behind;
-    }
-    for (int c = 0; c < out.channels(); ++c) {
-      double t;
-      if constexpr (std::is_same_v<std::decay_t<decltype(it)>, Rgb>) t = out.channels() == 3 ? it[c] : luminance(it);
-      else t = it;
-      const double b = source->at(bx, by, c);
-      out.at(f.x, f.y, c) = store(m.r * t + (1.0 - m.r) * b, replaced[f.tile]);
+    const size_t i = vb.index(f.x, f.y);
+    if (!(f.key > vb.depth[i])) return;  // hidden by an opaque surface
+    ts.per_tile[f.tile].push_back({static_cast<uint32_t>(i), f.triangle, f.b1, f.b2});
+  });
+  ts.tile_start.assign(tiles + 1, 0);
+  for (int t = 0; t < tiles; ++t) ts.tile_start[t + 1] = ts.tile_start[t] + ts.per_tile[t].size();
+  const size_t n = ts.tile_start[tiles];
+  ts.fragments.resize(n);
+  ts.colour.resize(n);
+  ts.source.resize(n);
+  for (int t = 0; t < tiles; ++t) std::copy(ts.per_tile[t].begin(), ts.per_tile[t].end(), ts.fragments.begin() + ts.tile_start[t]);
+
+  const int threads = job.raster->threads;
+  constexpr size_t kChunk = 512;
+  parallel_for(static_cast<int>((n + kChunk - 1) / kChunk), threads, [&](int c) {
+    const size_t j1 = std::min(n, (c + 1) * kChunk);
+    for (size_t j = c * kChunk; j < j1; ++j) {
+      const TransparentFragment& f = ts.fragments[j];
+      glm::dvec3 normal;
+      const auto it = Kernel<F>::shade(*job.scene, f.triangle, f.b1, f.b2, &normal);
+      if constexpr (std::is_same_v<std::decay_t<decltype(it)>, Rgb>) ts.colour[j] = it;
+      else ts.colour[j].r = it;
+      const PreparedMaterial& m = job.scene->materials[g.objects[g.triangle_object[f.triangle]].material];
+      ts.source[j] = kOwnPixel;
+      if (m.refraction_shift != 0.0) {
+        const int x = static_cast<int>(f.pixel % out.width()), y = static_cast<int>(f.pixel / out.width());
+        const double h = out.height();
+        const int bx = std::clamp(static_cast<int>(std::lround(x + m.refraction_shift * h * glm::dot(normal, job.right))), 0, out.width() - 1);
+        const int by = std::clamp(static_cast<int>(std::lround(y - m.refraction_shift * h * glm::dot(normal, job.up))), 0, out.height() - 1);
+        ts.source[j] = static_cast<uint32_t>(vb.index(bx, by));
+      }
     }
   });
+
+  std::vector<size_t> replaced(tiles, 0);
+  const int channels = out.channels();
+  float* const dst = out.samples().data();
+  parallel_for(tiles, threads, [&](int t) {
+    for (size_t j = ts.tile_start[t]; j < ts.tile_start[t + 1]; ++j) {
+      const TransparentFragment& f = ts.fragments[j];
+      const PreparedMaterial& m = job.scene->materials[g.objects[g.triangle_object[f.triangle]].material];
+      const float* src = ts.source[j] == kOwnPixel ? dst + static_cast<size_t>(f.pixel) * channels
+                                                    : ts.behind.samples().data() + static_cast<size_t>(ts.source[j]) * channels;
+      for (int c = 0; c < channels; ++c) {
+        double it;
+        if constexpr ((F & kColour) != 0) it = channels == 3 ? ts.colour[j][c] : luminance(ts.colour[j]);
+        else it = ts.colour[j].r;
+        const double b = src[c];
+        dst[static_cast<size_t>(f.pixel) * channels + c] = store(m.r * it + (1.0 - m.r) * b, replaced[t]);
+      }
+    }
+  });
+  fragments += n;
   size_t total = 0;
-  for (int t = 0; t < tiles; ++t) {
-    total += replaced[t];
-    fragments += blended[t];
-  }
+  for (size_t r : replaced) total += r;
   return total;
 }
 
@@ -306,6 +360,7 @@ struct Renderer::Cache {
   bool shadows_built = false;
   VisibilityBuffer visibility;  // kept between frames: no page faults for a new buffer each frame
   RasterScratch raster_scratch;  // likewise the rasterizer's working memory
+  TransparentScratch transparent_pass;  // and the transparent pass's
   Texture white = checker_texture("identity-white", 1, 1, 1.0f, 1.0f);
   Texture flat = checker_texture("identity-flat", 1, 1, 0.0f, 0.0f);
 };
@@ -321,7 +376,15 @@ void Renderer::set_camera(const Camera& camera) {
 }
 
 Frame<float> Renderer::render(int width, int height, const RenderOptions& options, RenderStats* stats_out) {
-  check_frame_size(width, height, options.colour ? 3 : 1, "render size");
+  Frame<float> frame;
+  render_into(frame, width, height, options, stats_out);
+  return frame;
+}
+
+void Renderer::render_into(Frame<float>& frame, int width, int height, const RenderOptions& options,
+                           RenderStats* stats_out) {
+  const int channels = options.colour ? 3 : 1;
+  check_frame_size(width, height, channels, "render size");
   RenderStats stats;
   const int threads = options.threads > 0 ? options.threads
                                           : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
@@ -436,8 +499,12 @@ Frame<float> Renderer::render(int width, int height, const RenderOptions& option
     sc.lights.push_back(std::move(p));
   }
 
-  // Visibility.
-  Frame<float> frame(width, height, options.colour ? 3 : 1, 0.0f);
+  // Visibility. Background pixels stay 0: no light reaches the eye there.
+  if (frame.width() == width && frame.height() == height && frame.channels() == channels) {
+    std::fill(frame.samples().begin(), frame.samples().end(), 0.0f);
+  } else {
+    frame = Frame<float>(width, height, channels, 0.0f);
+  }
   VisibilityBuffer& vb = c.visibility;
   RasterJob job;
   job.geometry = &g;
@@ -469,27 +536,27 @@ Frame<float> Renderer::render(int width, int height, const RenderOptions& option
   if ((active & kTransparency) != 0) {
     const auto t = Clock::now();
     // Depth sort: farthest first, by the triangle's farthest vertex from the eye.
-    std::vector<std::pair<double, uint32_t>> order;
-    order.reserve(c.transparent.size());
+    TransparentScratch& ts = c.transparent_pass;
+    ts.order.clear();
     for (uint32_t tri : c.transparent) {
       double d = 0;
       for (int k = 0; k < 3; ++k) {
         const glm::dvec3 q = g.positions[g.indices[3 * static_cast<size_t>(tri) + k]] - scene_.camera.eye;
         d += glm::dot(q, q);
       }
-      order.push_back({d, tri});
+      ts.order.push_back({d, tri});
     }
-    std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-    std::vector<uint32_t> sorted;
-    sorted.reserve(order.size());
-    for (const auto& o : order) sorted.push_back(o.second);
+    std::stable_sort(ts.order.begin(), ts.order.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    std::vector<uint32_t>& sorted = ts.sorted;
+    sorted.clear();
+    for (const auto& o : ts.order) sorted.push_back(o.second);
     RasterJob tj = job;
     tj.triangles = &sorted;
     tj.cull_back_faces = false;  // both walls of a glass solid transmit
     const glm::dvec3 forward = glm::normalize(scene_.camera.target - scene_.camera.eye);
     const glm::dvec3 right = glm::normalize(glm::cross(forward, scene_.camera.up));
     const glm::dvec3 up = glm::cross(right, forward);
-    BlendJob bj{&sc, &vb, &tj, &frame, right, up};
+    BlendJob bj{&sc, &vb, &tj, &frame, right, up, &ts};
     stats.replaced_nonfinite += kBlendKernels[stats.kernel](bj, stats.transparent_fragments);
     stage("transparency", true, ms_since(t),
           std::to_string(sorted.size()) + " triangles depth-sorted, " +
@@ -498,7 +565,6 @@ Frame<float> Renderer::render(int width, int height, const RenderOptions& option
     stage("transparency", false, 0.0, "no transparent material");
   }
   if (stats_out) *stats_out = std::move(stats);
-  return frame;
 }
 
 Frame<float> render(const Scene& scene, int width, int height, const RenderOptions& options, RenderStats* stats) {

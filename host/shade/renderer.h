@@ -50,6 +50,12 @@ class Renderer {
   const Scene& scene() const { return scene_; }
   void set_camera(const Camera& camera);  // validates the camera
   Frame<float> render(int width, int height, const RenderOptions& options = {}, RenderStats* stats = nullptr);
+  // The same frame written into `frame`: when it already has this size and channel count
+  // its storage is reused (cleared, not reallocated), so a caller drawing frame after frame
+  // allocates nothing and takes no page faults for a fresh image each time. Otherwise it is
+  // resized. Output is identical to render().
+  void render_into(Frame<float>& frame, int width, int height, const RenderOptions& options = {},
+                   RenderStats* stats = nullptr);
 
  private:
   struct Cache;

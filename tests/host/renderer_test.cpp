@@ -121,6 +121,31 @@ TEST(Renderer, ThreadsDoNotChangeTheImage) {
   EXPECT_EQ(render(s, 80, 60, threads(1), nullptr), render(s, 80, 60, threads(3), nullptr));
 }
 
+TEST(Renderer, RenderIntoReusesTheFrameAndMatchesRender) {
+  Renderer r(full_scene());
+  RenderOptions colour;
+  colour.colour = true;
+  const Frame<float> expected = r.render(80, 60, colour);
+  // A frame of the right size full of stale values: reused in place, every sample rewritten.
+  Frame<float> frame(80, 60, 3, 7.0f);
+  const float* storage = frame.samples().data();
+  RenderStats st;
+  r.render_into(frame, 80, 60, colour, &st);
+  EXPECT_EQ(frame.samples().data(), storage) << "same size: no new allocation";
+  EXPECT_EQ(frame, expected);
+  EXPECT_GT(st.transparent_fragments, 0u);
+  // A frame of another size or channel count is resized to the request.
+  const Frame<float> grey = r.render(40, 30);
+  r.render_into(frame, 40, 30);
+  EXPECT_EQ(frame, grey);
+  Frame<float> empty;
+  r.render_into(empty, 80, 60, colour);
+  EXPECT_EQ(empty, expected);
+  // Bad sizes are rejected as by render(), and leave the frame alone.
+  EXPECT_THROW(r.render_into(frame, 0, 30), Error);
+  EXPECT_EQ(frame, grey);
+}
+
 TEST(Renderer, ColourFrameAndLuminance) {
   Scene s = floor_scene();
   s.lights[0].intensity = {4.0, 0.0, 0.0};
