@@ -20,16 +20,17 @@ void VisibilityBuffer::reset(int w, int h, bool only_depth) {
   height = h;
   depth_only = only_depth;
   const size_t n = static_cast<size_t>(w) * h;
-  depth.assign(n, 0.0f);
+  depth.resize(n);
   if (only_depth) {
     triangle.clear();
     b1.clear();
     b2.clear();
   } else {
-    triangle.assign(n, kNoTriangle);
-    b1.resize(n);  // read only where a triangle was drawn, so not cleared
+    triangle.resize(n);
+    b1.resize(n);  // read only where a triangle was drawn, so never cleared
     b2.resize(n);
   }
+  pending_clear = true;
 }
 
 glm::dmat4 view_projection(const Camera& camera, int width, int height) {
@@ -445,11 +446,11 @@ RasterScratch::~RasterScratch() = default;
 
 namespace {
 
-// Sets up the job's triangles, bins them into tiles and calls
-// per_setup(tile, setup, x0, y0, x1, y1) for every setup touching each tile, in list
-// order; each tile is handled by one of the job's threads.
-template <typename PerSetup>
-void for_each_tile_setup(const RasterJob& job, int width, int height, PerSetup&& per_setup) {
+// Sets up the job's triangles, bins them into tiles, and for each tile calls
+// begin_tile(x0, y0, x1, y1) and then per_setup(tile, setup, x0, y0, x1, y1) for every
+// setup touching it, in list order; each tile is handled by one of the job's threads.
+template <typename BeginTile, typename PerSetup>
+void for_each_tile_setup(const RasterJob& job, int width, int height, BeginTile&& begin_tile, PerSetup&& per_setup) {
   RasterScratch local;
   RasterScratch::Buffers& b = (job.scratch ? *job.scratch : local).buffers();
   Context c{job, width, height, b.clip, b.screen, b.code};
@@ -473,6 +474,7 @@ void for_each_tile_setup(const RasterJob& job, int width, int height, PerSetup&&
   parallel_for(tiles, job.threads, [&](int t) {
     const int x0 = (t % tiles_x) * kTileSize, y0 = (t / tiles_x) * kTileSize;
     const int x1 = std::min(width, x0 + kTileSize) - 1, y1 = std::min(height, y0 + kTileSize) - 1;
+    begin_tile(x0, y0, x1, y1);
     for (size_t k = 0; k < setups.size(); ++k) {
       for (uint32_t i : bins[k][t]) per_setup(t, setups[k][i], x0, y0, x1, y1);
     }
@@ -487,7 +489,16 @@ int tile_count(int width, int height) {
 
 void rasterize(const RasterJob& job, VisibilityBuffer& out) {
   const float min_key = job.min_key;
-  for_each_tile_setup(job, out.width, out.height, [&](int, const Setup& s, int x0, int y0, int x1, int y1) {
+  const bool clear = out.pending_clear;
+  auto clear_tile = [&](int x0, int y0, int x1, int y1) {
+    if (!clear) return;
+    for (int y = y0; y <= y1; ++y) {
+      const size_t a = out.index(x0, y), b = out.index(x1, y) + 1;
+      std::fill(out.depth.begin() + a, out.depth.begin() + b, 0.0f);
+      if (!out.depth_only) std::fill(out.triangle.begin() + a, out.triangle.begin() + b, kNoTriangle);
+    }
+  };
+  for_each_tile_setup(job, out.width, out.height, clear_tile, [&](int, const Setup& s, int x0, int y0, int x1, int y1) {
     if (out.depth_only) {
       raster_setup(s, x0, y0, x1, y1, [&](int x, int y, float l1, float l2) {
         const float key = interpolate_key(s, l1, l2);
@@ -506,11 +517,12 @@ void rasterize(const RasterJob& job, VisibilityBuffer& out) {
       });
     }
   });
+  out.pending_clear = false;
 }
 
 void for_each_fragment(const RasterJob& job, int width, int height,
                        const std::function<void(const Fragment&)>& visit) {
-  for_each_tile_setup(job, width, height, [&](int tile, const Setup& s, int x0, int y0, int x1, int y1) {
+  for_each_tile_setup(job, width, height, [](int, int, int, int) {}, [&](int tile, const Setup& s, int x0, int y0, int x1, int y1) {
     raster_setup(s, x0, y0, x1, y1, [&](int x, int y, float l1, float l2) {
       const float key = interpolate_key(s, l1, l2);
       if (key < job.min_key) return;

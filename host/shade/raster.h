@@ -51,7 +51,11 @@ struct VisibilityBuffer {
   std::vector<uint32_t> triangle;  // kNoTriangle where nothing was drawn
   std::vector<float> b1, b2;       // barycentric weights of the triangle's vertices 1 and 2
 
+  // Sizes the buffer for the next rasterize(), which clears it (depth 0, no triangle) tile
+  // by tile on its threads just before drawing each tile, so the clear is parallel and the
+  // tile is in cache when it is drawn. Read it only after that rasterize().
   void reset(int w, int h, bool only_depth = false);
+  bool pending_clear = false;
   size_t index(int x, int y) const { return static_cast<size_t>(y) * width + x; }
 };
 

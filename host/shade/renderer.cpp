@@ -209,7 +209,10 @@ size_t shade_frame(const ShadeJob& job) {
       for (int x = 0; x < vb.width; ++x) {
         const size_t i = vb.index(x, y);
         const uint32_t tri = vb.triangle[i];
-        if (tri == kNoTriangle) continue;  // background: no light reaches the eye
+        if (tri == kNoTriangle) {  // background: no light reaches the eye (the frame may hold an older one)
+          for (int ch = 0; ch < job.out->channels(); ++ch) job.out->at(x, y, ch) = 0.0f;
+          continue;
+        }
         write_pixel(*job.out, x, y, Kernel<F>::shade(*job.scene, tri, vb.b1[i], vb.b2[i], nullptr), replaced[c]);
       }
     }
@@ -499,10 +502,8 @@ void Renderer::render_into(Frame<float>& frame, int width, int height, const Ren
     sc.lights.push_back(std::move(p));
   }
 
-  // Visibility. Background pixels stay 0: no light reaches the eye there.
-  if (frame.width() == width && frame.height() == height && frame.channels() == channels) {
-    std::fill(frame.samples().begin(), frame.samples().end(), 0.0f);
-  } else {
+  // Visibility. A frame of this size is reused as it is: shading writes every pixel.
+  if (frame.width() != width || frame.height() != height || frame.channels() != channels) {
     frame = Frame<float>(width, height, channels, 0.0f);
   }
   VisibilityBuffer& vb = c.visibility;
