@@ -18,7 +18,7 @@ add_dependencies(cli_serve_usbip_test phosphor)
 phosphor_test(report_runner_test SOURCES report_runner_test.cpp
   LIBS phosphor::cli nlohmann_json::nlohmann_json)
 phosphor_test(report_cli_test SOURCES report_test.cpp
-  LIBS phosphor_cli_runner phosphor::io phosphor::quantize nlohmann_json::nlohmann_json)
+  LIBS phosphor_cli_runner phosphor::cli phosphor::io phosphor::quantize nlohmann_json::nlohmann_json)
 target_compile_definitions(report_cli_test PRIVATE PHOSPHOR_BIN="$<TARGET_FILE:phosphor>")
 add_dependencies(report_cli_test phosphor)
 phosphor_test(quantize_pipeline_test SOURCES quantize_pipeline_test.cpp

@@ -9,6 +9,7 @@
 
 #include "driver/presets.h"
 #include "host/shade/scene.h"
+#include "tests/cli/svg_text_bounds.h"
 #include "tools/phosphor/report_files.h"
 
 namespace phosphor::cli::report {
@@ -114,6 +115,49 @@ TEST(ReportFiles, SvgDrawsEveryPointLabelsItAndMarksTheFront) {
   EXPECT_NE(svg.find("test &quot;chart&quot;, v1"), std::string::npos);  // escaped source name
   EXPECT_NE(svg.find("log scale"), std::string::npos);
   EXPECT_NE(svg.find("viewing condition"), std::string::npos);
+  testing::expect_text_inside_panels(svg);
+}
+
+TEST(ReportFiles, EstimatedTextWidthGrowsWithTheGlyphs) {
+  EXPECT_GT(estimated_text_width("mmmm", 12), estimated_text_width("iiii", 12));
+  EXPECT_GT(estimated_text_width("fs", 12, true), estimated_text_width("fs", 12));
+  EXPECT_DOUBLE_EQ(estimated_text_width("ab", 24), 2 * estimated_text_width("ab", 12));
+  // One UTF-8 character counts once, however many bytes it takes.
+  EXPECT_LT(estimated_text_width("µs", 12), estimated_text_width("xxxs", 12));
+}
+
+// Long viewing conditions, long method names and many front points: the SVG grows and
+// wraps so that no text runs past its panel or the picture.
+TEST(ReportFiles, SvgTextStaysInsideItsPanels) {
+  ReportResult r = sample_result();
+  r.source = "a/rather/long/path/to/an/input/image/with/a/name/that/goes/on/and/on/and/on/and/on/chart.png";
+  const std::string long_condition =
+      "none: intensity.pfm against the scene rendered with shadow_map_size=2048 (others as in the scene), "
+      "per pixel, linear light, unsaturated, peak 1, and a few more words to make it longer than any panel";
+  for (int i = 0; i < 12; ++i) {
+    Row shade;
+    shade.variant = {"shade", "render", {{"shadow_map_size_with_a_long_name", std::to_string(128 << i)}}};
+    shade.figures = {{kShadeFigure, 30.0 + i, long_condition}, {"shade_rmse", 0.1 / (i + 1), long_condition}};
+    shade.timing = summarize({1000.0 + 100 * i});
+    shade.pareto = true;
+    r.rows.push_back(shade);
+  }
+  for (int i = 0; i < 40; ++i) {
+    Row q = row("a-method-with-a-long-name-number-" + std::to_string(i), 20 + (i % 7) * 0.01, 1.0 + (i % 5) * 0.001);
+    q.figures[0].viewing_condition = long_condition;
+    r.rows.push_back(q);
+  }
+  mark_pareto(r.rows, r.primary_figure, true);
+  const std::string svg = to_svg(r);
+  EXPECT_GT(testing::expect_text_inside_panels(svg), 100u);
+  // Every point still names its method, beside it or through a numbered key.
+  for (const Row& row : r.rows) {
+    const std::string label = row.variant.label();
+    EXPECT_TRUE(svg.find(">" + label + "<") != std::string::npos ||
+                svg.find(" " + label + ";") != std::string::npos || svg.find(" " + label + "<") != std::string::npos ||
+                svg.find("\u00a0" + label) != std::string::npos || svg.find(" " + label) != std::string::npos)
+        << label;
+  }
 }
 
 TEST(ReportRun, MeasuresEveryRegisteredMethodOnTheDemoScene) {
@@ -221,6 +265,7 @@ TEST(ReportRun, ShadingKnobsAreMeasuredAgainstAConvergedRenderOfTheSameScene) {
   EXPECT_NE(svg.find(">render light_samples=64<"), std::string::npos);
   EXPECT_NE(svg.find("<title>render shadow_map_size</title>"), std::string::npos);
   EXPECT_NE(svg.find("<title>dbs dbs_passes</title>"), std::string::npos);
+  testing::expect_text_inside_panels(svg);
 }
 
 TEST(ReportWorstComponent, LowestWhereHigherIsBetterLargestMagnitudeOtherwise) {
@@ -286,6 +331,9 @@ TEST(ReportRun, ColourDisplayMeasuresEveryComponent) {
   const auto j = nlohmann::json::parse(to_json(r));
   EXPECT_EQ(j["rows"][0]["levels"], "32/64/32");
   EXPECT_EQ(j["rows"][0]["component_levels"]["g"], 64);
+  const std::string svg = to_svg(r);
+  EXPECT_NE(svg.find("r/g/b 32/64/32 levels"), std::string::npos);
+  testing::expect_text_inside_panels(svg);
 }
 
 TEST(ReportRun, UnknownMethodOrFigureIsAClearError) {

@@ -18,6 +18,7 @@
 #include "host/quantize/quantizer.h"
 #include "io/image_io.h"
 #include "tests/cli/cli_runner.h"
+#include "tests/cli/svg_text_bounds.h"
 
 namespace phosphor {
 namespace {
@@ -58,6 +59,7 @@ void expect_consistent_report(const fs::path& out) {
   EXPECT_EQ(lines(out / "report.csv"), rows + 1);
   std::stringstream svg;
   svg << std::ifstream(out / "report.svg").rdbuf();
+  testing::expect_text_inside_panels(svg.str());
   for (const auto& row : j["rows"]) {
     EXPECT_NE(svg.str().find(">" + row["method"].get<std::string>()), std::string::npos)
         << "the SVG labels " << row["method"];

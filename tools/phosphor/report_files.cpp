@@ -1,7 +1,9 @@
 #include "tools/phosphor/report_files.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -166,15 +168,46 @@ std::string to_json(const ReportResult& r) {
 
 namespace {
 
-constexpr double kWidth = 960, kPanelHeight = 620, kPlotHeight = 460;
-constexpr double kLeft = 80, kRight = 250;
+constexpr double kMinWidth = 960, kLeft = 80, kPlotWidth = 630, kPlotHeight = 460;
+constexpr double kFontSize = 12, kSmallFontSize = 11;
+constexpr double kWrapWidth = 860;  // heading and condition lines wrap here (from kLeft)
+constexpr const char* kNoBreakSpace = "\u00a0";
 
-// One error-against-time plot of the rows of `stage` that carry `figure`, its plot area
-// starting at `kTop`: points with spread bars and labels, curves through the values of each
-// knob, the Pareto front as a staircase, and a legend listing the front.
-void svg_panel(std::ostringstream& s, const ReportResult& r, const std::string& stage, const std::string& knob,
-               const std::string& figure, bool higher_is_better, double top, const std::string& heading) {
-  const double kTop = top, plot_w = kWidth - kLeft - kRight, plot_h = kPlotHeight;
+// Splits `text` at spaces into lines no wider than `width` at `font_size` (a word longer
+// than the line gets a line of its own).
+std::vector<std::string> wrap(const std::string& text, double width, double font_size, bool bold = false) {
+  std::vector<std::string> lines;
+  std::string line;
+  std::istringstream words(text);
+  for (std::string word; words >> word;) {
+    const std::string longer = line.empty() ? word : line + " " + word;
+    if (!line.empty() && estimated_text_width(longer, font_size, bold) > width) {
+      lines.push_back(line);
+      line = word;
+    } else {
+      line = longer;
+    }
+  }
+  if (!line.empty() || lines.empty()) lines.push_back(line);
+  return lines;
+}
+
+struct Box {
+  double x0, y0, x1, y1;
+  bool overlaps(const Box& o) const { return x0 < o.x1 && x1 > o.x0 && y0 < o.y1 && y1 > o.y0; }
+  bool inside(const Box& o) const { return x0 >= o.x0 && x1 <= o.x1 && y0 >= o.y0 && y1 <= o.y1; }
+};
+
+// One error-against-time panel of the rows of `stage` (and `knob`) that carry `figure`,
+// starting at `top`: heading and viewing condition (wrapped), the plot with points, spread
+// bars and labels, each knob's values as a curve, the Pareto front as a staircase, and a
+// legend right of the plot sized to its text. Labels stay inside the plot; a point whose
+// name finds no free room there gets a number, keyed under the axis. Writes the panel as
+// a <g class="panel"> whose data-bounds hold its extent, and returns that extent.
+Box svg_panel(std::ostringstream& out, const ReportResult& r, const std::string& stage, const std::string& knob,
+              const std::string& figure, bool higher_is_better, double top, const std::string& heading) {
+  std::ostringstream s;
+  double right = kLeft + kWrapWidth;  // grows with the legend
 
   struct Point {
     const Row* row;
@@ -194,6 +227,24 @@ void svg_panel(std::ostringstream& s, const ReportResult& r, const std::string& 
     pts.push_back({&row, row.timing.median_ms, std::max(row.timing.min_ms, 1e-6),
                    std::max(row.timing.max_ms, 1e-6), f->value, std::isinf(f->value)});
   }
+
+  // Heading, then the figure and its viewing condition(s), wrapped to the panel.
+  double y = top + 14;
+  for (const std::string& line : wrap(heading, kWrapWidth, kFontSize, true)) {
+    s << "<text x=\"" << kLeft << "\" y=\"" << y << "\" font-weight=\"bold\">" << xml_escape(line) << "</text>\n";
+    y += 16;
+  }
+  std::string condition = figure + " (" + (higher_is_better ? "higher" : "lower") + " is better), viewing condition: ";
+  if (conditions.empty()) condition += "no point";
+  for (size_t i = 0; i < conditions.size() && i < 2; ++i) condition += (i ? "; and " : "") + conditions[i];
+  if (conditions.size() > 2) condition += "; and others (report.csv)";
+  for (const std::string& line : wrap(condition, kWrapWidth, kSmallFontSize)) {
+    s << "<text x=\"" << kLeft << "\" y=\"" << y << "\" fill=\"#444\" font-size=\"" << kSmallFontSize << "\">"
+      << xml_escape(line) << "</text>\n";
+    y += 14;
+  }
+  const double kTop = y + 8, plot_w = kPlotWidth, plot_h = kPlotHeight;
+  const Box plot{kLeft, kTop, kLeft + plot_w, kTop + plot_h};
 
   // Axes: decades of time; a padded linear range of the figure.
   double t_min = 1.0, t_max = 10.0, v_min = 0.0, v_max = 1.0;
@@ -227,16 +278,6 @@ void svg_panel(std::ostringstream& s, const ReportResult& r, const std::string& 
     return kTop + plot_h * (1.0 - (v - y_lo) / (y_hi - y_lo));
   };
 
-  s << "<text x=\"" << kLeft << "\" y=\"" << kTop - 36 << "\" font-weight=\"bold\">" << xml_escape(heading)
-    << "</text>\n";
-  for (size_t i = 0; i < std::max<size_t>(conditions.size(), 1) && i < 2; ++i) {
-    s << "<text x=\"" << kLeft << "\" y=\"" << kTop - 21 + 14.0 * static_cast<double>(i)
-      << "\" fill=\"#444\" font-size=\"11\">";
-    if (i == 0) s << xml_escape(figure) << " (" << (higher_is_better ? "higher" : "lower") << " is better), viewing condition: ";
-    s << xml_escape(conditions.empty() ? std::string("no point") : conditions[i])
-      << (i == 1 && conditions.size() > 2 ? " …" : "") << "</text>\n";
-  }
-
   // Grid and axes.
   s << "<g stroke=\"#ddd\" stroke-width=\"1\">\n";
   for (double e = d_lo; e <= d_hi + 1e-9; e += 1) {
@@ -263,11 +304,12 @@ void svg_panel(std::ostringstream& s, const ReportResult& r, const std::string& 
     s << "<text x=\"" << kLeft - 6 << "\" y=\"" << Y(v, false) + 4 << "\" text-anchor=\"end\">"
       << number(std::abs(v) < step * 1e-6 ? 0.0 : v, 4) << "</text>\n";
   }
-  s << "<text x=\"" << kLeft + plot_w / 2 << "\" y=\"" << kTop + plot_h + 36
+  double bottom = kTop + plot_h + 36;
+  s << "<text x=\"" << kLeft + plot_w / 2 << "\" y=\"" << bottom
     << "\" text-anchor=\"middle\">median run time per frame (log scale); bars: fastest to slowest run</text>\n";
   s << "<text transform=\"translate(20," << kTop + plot_h / 2 << ") rotate(-90)\" text-anchor=\"middle\">"
-    << xml_escape(figure) << (higher_is_better ? " (better ↑)" : " (better ↓)")
-    << "</text>\n";
+    << xml_escape(figure) << (r.display.is_colour() ? ", worst colour component" : "")
+    << (higher_is_better ? " (better ↑)" : " (better ↓)") << "</text>\n";
 
   // Each knob's values joined in order, so a setting reads as a curve.
   std::vector<std::string> knobs;
@@ -305,80 +347,157 @@ void svg_panel(std::ostringstream& s, const ReportResult& r, const std::string& 
     s << "\"/>\n";
   }
 
-  // Points, spread bars and labels; labels move down or up until they overlap no other.
-  struct Box {
-    double x0, y0, x1, y1;
-  };
-  std::vector<Box> boxes;
-  for (const Point& p : pts) boxes.push_back({X(p.t) - 5, Y(p.v, p.infinite) - 5, X(p.t) + 5, Y(p.v, p.infinite) + 5});
-  auto overlaps = [&](const Box& b) {
-    for (const Box& o : boxes) {
-      if (b.x0 < o.x1 && b.x1 > o.x0 && b.y0 < o.y1 && b.y1 > o.y0) return true;
-    }
-    return false;
-  };
+  // Points and spread bars.
+  std::vector<Box> taken;
   for (const Point& p : pts) {
-    const double x = X(p.t), y = Y(p.v, p.infinite);
-    const char* colour = p.row->pareto ? "#d62728" : "#555";
-    s << "<line x1=\"" << X(p.t_lo) << "\" y1=\"" << y << "\" x2=\"" << X(p.t_hi) << "\" y2=\"" << y
-      << "\" stroke=\"" << colour << "\" stroke-width=\"1\"/>\n";
-    s << "<circle cx=\"" << x << "\" cy=\"" << y << "\" r=\"4.5\" fill=\""
-      << (p.row->pareto ? "#d62728" : "white") << "\" stroke=\"" << colour << "\" stroke-width=\"1.5\">"
+    const double x = X(p.t), yp = Y(p.v, p.infinite);
+    const char* colour_of = p.row->pareto ? "#d62728" : "#555";
+    s << "<line x1=\"" << X(p.t_lo) << "\" y1=\"" << yp << "\" x2=\"" << X(p.t_hi) << "\" y2=\"" << yp
+      << "\" stroke=\"" << colour_of << "\" stroke-width=\"1\"/>\n";
+    s << "<circle cx=\"" << x << "\" cy=\"" << yp << "\" r=\"4.5\" fill=\""
+      << (p.row->pareto ? "#d62728" : "white") << "\" stroke=\"" << colour_of << "\" stroke-width=\"1.5\">"
       << "<title>" << xml_escape(p.row->variant.label()) << ": " << number(p.v, 5) << ", "
       << time_label(p.t) << "</title></circle>\n";
-    const std::string text = p.row->variant.label() + (p.infinite ? " (∞: exact)" : "");
-    const double w = 6.6 * static_cast<double>(text.size());
-    Box b{};
-    bool placed = false;
-    for (int attempt = 0; attempt < 24 && !placed; ++attempt) {
+    taken.push_back({x - 5, yp - 5, x + 5, yp + 5});
+  }
+
+  // Labels, front points first: beside the point, moving up or down until they overlap
+  // nothing and lie inside the plot; failing that a number, keyed under the axis.
+  const Box inner{plot.x0 + 2, plot.y0 + 2, plot.x1 - 2, plot.y1 - 2};
+  auto place = [&](double x, double yp, double w, bool force, Box& b) {
+    for (int attempt = 0; attempt < 40; ++attempt) {
       const double dy = (attempt % 2 ? -1 : 1) * 13.0 * ((attempt + 1) / 2);
-      for (int side = 0; side < 2 && !placed; ++side) {
+      for (int side = 0; side < 2; ++side) {
         const double x0 = side == 0 ? x + 8 : x - 8 - w;
-        b = {x0, y + dy - 9, x0 + w, y + dy + 4};
-        if (b.x1 > kWidth - 4 || b.x0 < kLeft + 2) continue;
-        placed = !overlaps(b);
+        b = {x0, yp + dy - 9, x0 + w, yp + dy + 4};
+        if (b.inside(inner) && std::none_of(taken.begin(), taken.end(), [&](const Box& o) { return b.overlaps(o); })) {
+          return true;
+        }
       }
     }
-    if (!placed) b = {x + 8, y - 9, x + 8 + w, y + 4};
-    boxes.push_back(b);
-    if (std::abs(b.y1 - 4 - y) > 6 || b.x0 < x) {
-      s << "<line x1=\"" << x << "\" y1=\"" << y << "\" x2=\"" << (b.x0 < x ? b.x1 : b.x0) << "\" y2=\""
+    if (!force) return false;
+    // Crowded everywhere: beside the point, pushed inside the plot.
+    const double x0 = std::clamp(x + 8, inner.x0, inner.x1 - w), y0 = std::clamp(yp - 9, inner.y0, inner.y1 - 13);
+    b = {x0, y0, x0 + w, y0 + 13};
+    return true;
+  };
+  std::vector<const Point*> order;
+  for (const Point& p : pts) order.push_back(&p);
+  std::stable_partition(order.begin(), order.end(), [](const Point* p) { return p->row->pareto; });
+  std::vector<std::string> key;  // "n name" of each numbered point
+  for (const Point* p : order) {
+    const double x = X(p->t), yp = Y(p->v, p->infinite);
+    const char* colour_of = p->row->pareto ? "#d62728" : "#555";
+    std::string text = p->row->variant.label() + (p->infinite ? " (∞: exact)" : "");
+    Box b{};
+    if (!place(x, yp, estimated_text_width(text, kFontSize), false, b)) {
+      const std::string n = std::to_string(key.size() + 1);
+      key.push_back(n + " " + text);
+      text = n;
+      place(x, yp, estimated_text_width(text, kFontSize), true, b);
+    }
+    taken.push_back(b);
+    if (std::abs(b.y1 - 4 - yp) > 6 || b.x0 < x) {
+      s << "<line x1=\"" << x << "\" y1=\"" << yp << "\" x2=\"" << (b.x0 < x ? b.x1 : b.x0) << "\" y2=\""
         << b.y1 - 8 << "\" stroke=\"#bbb\"/>\n";
     }
-    s << "<text x=\"" << b.x0 << "\" y=\"" << b.y1 - 3 << "\" fill=\"" << colour << "\">"
-      << xml_escape(text) << "</text>\n";
+    s << "<text x=\"" << b.x0 << "\" y=\"" << b.y1 - 3 << "\" fill=\"" << colour_of << "\">" << xml_escape(text)
+      << "</text>\n";
   }
   if (pts.empty()) {
     s << "<text x=\"" << kLeft + plot_w / 2 << "\" y=\"" << kTop + plot_h / 2
       << "\" text-anchor=\"middle\">no point has a finite " << xml_escape(figure) << "</text>\n";
   }
+  if (!key.empty()) {
+    // No-break spaces inside each entry, so that lines break only between entries.
+    std::string line = "Numbered points (no room for their names):";
+    for (std::string k : key) {
+      for (size_t p = k.find(' '); p != std::string::npos; p = k.find(' ', p)) k.replace(p, 1, kNoBreakSpace);
+      line += " " + k + ";";
+    }
+    line.pop_back();
+    bottom += 6;
+    for (const std::string& l : wrap(line, kWrapWidth, kSmallFontSize)) {
+      bottom += 14;
+      s << "<text x=\"" << kLeft << "\" y=\"" << bottom << "\" font-size=\"" << kSmallFontSize << "\" fill=\"#444\">"
+        << xml_escape(l) << "</text>\n";
+    }
+  }
 
-  // Legend, right of the plot.
+  // Legend, right of the plot, as wide as its longest line.
   const double lx = kLeft + plot_w + 16;
   double ly = kTop + 10;
-  s << "<circle cx=\"" << lx + 5 << "\" cy=\"" << ly << "\" r=\"4.5\" fill=\"#d62728\" stroke=\"#d62728\"/>"
-    << "<text x=\"" << lx + 16 << "\" y=\"" << ly + 4 << "\">Pareto front: nothing is</text>\n"
-    << "<text x=\"" << lx + 16 << "\" y=\"" << ly + 19 << "\">both faster and better</text>\n";
+  auto legend_text = [&](double x, double yb, const std::string& text, double size, bool bold) {
+    s << "<text x=\"" << x << "\" y=\"" << yb << "\"" << (bold ? " font-weight=\"bold\"" : "");
+    if (size != kFontSize) s << " font-size=\"" << size << "\"";
+    s << ">" << xml_escape(text) << "</text>\n";
+    right = std::max(right, x + estimated_text_width(text, size, bold));
+  };
+  s << "<circle cx=\"" << lx + 5 << "\" cy=\"" << ly << "\" r=\"4.5\" fill=\"#d62728\" stroke=\"#d62728\"/>\n";
+  legend_text(lx + 16, ly + 4, "Pareto front: nothing is", kFontSize, false);
+  legend_text(lx + 16, ly + 19, "both faster and better", kFontSize, false);
   ly += 40;
-  s << "<circle cx=\"" << lx + 5 << "\" cy=\"" << ly << "\" r=\"4.5\" fill=\"white\" stroke=\"#555\" stroke-width=\"1.5\"/>"
-    << "<text x=\"" << lx + 16 << "\" y=\"" << ly + 4 << "\">dominated by a front point</text>\n";
+  s << "<circle cx=\"" << lx + 5 << "\" cy=\"" << ly << "\" r=\"4.5\" fill=\"white\" stroke=\"#555\" stroke-width=\"1.5\"/>\n";
+  legend_text(lx + 16, ly + 4, "dominated by a front point", kFontSize, false);
   if (!knobs.empty()) {
     ly += 22;
     s << "<line x1=\"" << lx << "\" y1=\"" << ly << "\" x2=\"" << lx + 12 << "\" y2=\"" << ly
-      << "\" stroke=\"#1f77b4\" stroke-width=\"1.2\"/>"
-      << "<text x=\"" << lx + 16 << "\" y=\"" << ly + 4 << "\">one setting, its values in order</text>\n";
+      << "\" stroke=\"#1f77b4\" stroke-width=\"1.2\"/>\n";
+    legend_text(lx + 16, ly + 4, "one setting, its values in order", kFontSize, false);
   }
   ly += 28;
-  s << "<text x=\"" << lx << "\" y=\"" << ly << "\" font-weight=\"bold\">front, fastest first</text>\n";
+  legend_text(lx, ly, "front, fastest first", kFontSize, true);
   for (const Point* p : front) {
     ly += 16;
-    if (ly > kTop + plot_h) break;
-    s << "<text x=\"" << lx << "\" y=\"" << ly << "\" font-size=\"11\">" << xml_escape(p->row->variant.label())
-      << ": " << number(p->v, 4) << ", " << time_label(p->t) << "</text>\n";
+    legend_text(lx, ly, p->row->variant.label() + ": " + number(p->v, 4) + ", " + time_label(p->t), kSmallFontSize,
+                false);
   }
+  bottom = std::max(bottom, ly) + 12;
+
+  const Box extent{0, top, right + 12, bottom};
+  out << "<g class=\"panel\" data-bounds=\"" << extent.x0 << " " << extent.y0 << " " << extent.x1 << " "
+      << extent.y1 << "\">\n"
+      << s.str() << "</g>\n";
+  return extent;
 }
 
 }  // namespace
+
+double estimated_text_width(const std::string& text, double font_size, bool bold) {
+  // Advance widths of DejaVu Sans (the first font the SVG asks for, and the widest of its
+  // list), in em, measured with rsvg-convert; bold is wider by up to a quarter.
+  double em = 0;
+  for (size_t i = 0; i < text.size();) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (text.compare(i, 2, kNoBreakSpace) == 0) {
+      i += 2;
+      em += 0.318;
+      continue;
+    }
+    if (c >= 0x80) {  // one UTF-8 character (µ, ×, ∞, arrows, …): as wide as the widest of them
+      i += (c >= 0xf0) ? 4 : (c >= 0xe0) ? 3 : (c >= 0xc0) ? 2 : 1;
+      em += 1.0;
+      continue;
+    }
+    ++i;
+    double w = 0.636;  // digits, most lower-case letters
+    if (std::strchr("ijl'", c)) w = 0.278;
+    else if (std::strchr("IJ", c)) w = 0.295;
+    else if (std::strchr(" .,", c)) w = 0.318;
+    else if (std::strchr(":;/", c)) w = 0.337;
+    else if (std::strchr("f-", c)) w = 0.361;
+    else if (std::strchr("()[]tr", c)) w = 0.395;
+    else if (std::strchr("\"_", c)) w = 0.5;
+    else if (std::strchr("scz", c)) w = 0.55;
+    else if (std::strchr("kvxy", c)) w = 0.592;
+    else if (std::strchr("w", c)) w = 0.818;
+    else if (std::strchr("=+<>&", c)) w = 0.838;
+    else if (std::strchr("m%MW", c)) w = 1.0;
+    else if (std::isupper(c)) w = 0.79;
+    em += w;
+  }
+  return em * font_size * (bold ? 1.25 : 1.0);
+}
 
 std::string to_svg(const ReportResult& r) {
   // One panel for the quantizer methods, one per shading knob (each has its own reference).
@@ -388,15 +507,13 @@ std::string to_svg(const ReportResult& r) {
     const std::string& k = row.variant.settings.front().name;
     if (std::find(shade_knobs.begin(), shade_knobs.end(), k) == shade_knobs.end()) shade_knobs.push_back(k);
   }
-  const double height = kPanelHeight + static_cast<double>(shade_knobs.size()) * (kPanelHeight - 40);
-  std::ostringstream s;
-  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << kWidth << "\" height=\"" << height
-    << "\" viewBox=\"0 0 " << kWidth << " " << height
-    << "\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\" font-size=\"12\">\n";
-  s << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   const DisplaySpec& d = r.display;
-  s << "<text x=\"" << kLeft << "\" y=\"24\" font-size=\"16\" font-weight=\"bold\">Error against run time: "
-    << xml_escape(r.source) << " on " << xml_escape(d.name) << "</text>\n";
+  std::ostringstream body;
+  double right = kMinWidth;
+  const std::string title = "Error against run time: " + r.source + " on " + d.name;
+  body << "<text x=\"" << kLeft << "\" y=\"24\" font-size=\"16\" font-weight=\"bold\">" << xml_escape(title)
+       << "</text>\n";
+  right = std::max(right, kLeft + estimated_text_width(title, 16, true) + 12);
   std::string levels = std::to_string(d.level_count()) + " levels (" + to_string(d.levels.spacing()) + ")";
   if (d.is_colour()) {
     std::string names, counts;
@@ -404,19 +521,31 @@ std::string to_svg(const ReportResult& r) {
       names += (names.empty() ? "" : "/") + c.name;
       counts += (counts.empty() ? "" : "/") + std::to_string(c.levels.levels());
     }
-    levels = names + " " + counts + " levels, each channel quantized against its own component";
+    levels = names + " " + counts + " levels, each channel quantized against its own component; each point "
+             "is plotted at its worst component's figure";
   }
-  s << "<text x=\"" << kLeft << "\" y=\"44\">" << xml_escape(levels) << ", " << r.width << "×" << r.height << " px; median of "
-    << r.repeats << " runs per point, " << r.threads << " thread" << (r.threads > 1 ? "s" : "")
-    << ", " << xml_escape(r.cpu) << "</text>\n";
-  svg_panel(s, r, "quantize", "", r.primary_figure, r.primary_higher_is_better, 110,
-            "Quantizer methods: error of what the display shows, against the method's own time");
-  for (size_t i = 0; i < shade_knobs.size(); ++i) {
-    svg_panel(s, r, "shade", shade_knobs[i], kShadeFigure, true,
-              kPanelHeight + 70 + static_cast<double>(i) * (kPanelHeight - 40),
-              "Shading setting " + shade_knobs[i] + ": the render against the converged render, against render time");
+  const std::string subtitle = levels + ", " + std::to_string(r.width) + "×" + std::to_string(r.height) +
+                               " px; median of " + std::to_string(r.repeats) + " runs per point, " +
+                               std::to_string(r.threads) + " thread" + (r.threads > 1 ? "s" : "") + ", " + r.cpu;
+  double y = 44;
+  for (const std::string& line : wrap(subtitle, kWrapWidth, kFontSize)) {
+    body << "<text x=\"" << kLeft << "\" y=\"" << y << "\">" << xml_escape(line) << "</text>\n";
+    y += 16;
   }
-  s << "</svg>\n";
+  Box panel = svg_panel(body, r, "quantize", "", r.primary_figure, r.primary_higher_is_better, y + 8,
+                        "Quantizer methods: error of what the display shows, against the method's own time");
+  right = std::max(right, panel.x1);
+  for (const std::string& k : shade_knobs) {
+    panel = svg_panel(body, r, "shade", k, kShadeFigure, true, panel.y1 + 24,
+                      "Shading setting " + k + ": the render against the converged render, against render time");
+    right = std::max(right, panel.x1);
+  }
+  const double width = std::ceil(right), height = std::ceil(panel.y1 + 12);
+  std::ostringstream s;
+  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
+    << "\" viewBox=\"0 0 " << width << " " << height
+    << "\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\" font-size=\"" << kFontSize << "\">\n";
+  s << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n" << body.str() << "</svg>\n";
   return s.str();
 }
 

@@ -13,6 +13,10 @@ std::string to_csv(const ReportResult& result);
 std::string to_json(const ReportResult& result);
 std::string to_svg(const ReportResult& result);
 
+// How wide `text` (UTF-8) is drawn in the SVG's font at `font_size` px, erring wide: what
+// the layout sizes itself by, so no label runs past its panel.
+double estimated_text_width(const std::string& text, double font_size, bool bold = false);
+
 // Writes report.csv, report.json and report.svg into `dir` (created and checked by
 // run_files.h's prepare_out_dir, which a command calls before the work); returns
 // the paths written.
