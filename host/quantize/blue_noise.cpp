@@ -1,6 +1,8 @@
 #include "host/quantize/blue_noise.h"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "driver/error.h"
@@ -10,17 +12,12 @@ namespace phosphor::quantize {
 
 namespace {
 
-// Energy of every pixel from the set pixels, Gaussian on the n×n torus.
+// Energy of every pixel from the set pixels: `kernel` on the n×n torus, indexed by the
+// wrapped offset (dy mod n)·n + (dx mod n).
 class Energy {
  public:
-  Energy(int n, double sigma) : n_(n), kernel_(static_cast<size_t>(n) * n), energy_(static_cast<size_t>(n) * n, 0.0) {
-    for (int dy = 0; dy < n; ++dy) {
-      for (int dx = 0; dx < n; ++dx) {
-        const int wx = std::min(dx, n - dx), wy = std::min(dy, n - dy);
-        kernel_[dy * n + dx] = std::exp(-(wx * wx + wy * wy) / (2 * sigma * sigma));
-      }
-    }
-  }
+  Energy(int n, std::vector<double> kernel)
+      : n_(n), kernel_(std::move(kernel)), energy_(static_cast<size_t>(n) * n, 0.0) {}
   void add(int p, double sign) {
     const int px = p % n_, py = p / n_;
     for (int y = 0; y < n_; ++y) {
@@ -52,16 +49,36 @@ class Energy {
   std::vector<double> energy_;
 };
 
-}  // namespace
-
-DitherMatrix void_and_cluster(int n, double sigma, uint64_t seed) {
+void check_size(int n) {
   if (n < 4 || n > 256) {
     throw Error(ErrorCode::kInvalidInput,
                 "blue-noise matrix size " + std::to_string(n) + " is outside 4..256; choose a size in that range");
   }
+}
+
+std::vector<double> gaussian_on_torus(int n, double sigma) {
+  std::vector<double> kernel(static_cast<size_t>(n) * n);
+  for (int dy = 0; dy < n; ++dy) {
+    for (int dx = 0; dx < n; ++dx) {
+      const int wx = std::min(dx, n - dx), wy = std::min(dy, n - dy);
+      kernel[dy * n + dx] = std::exp(-(wx * wx + wy * wy) / (2 * sigma * sigma));
+    }
+  }
+  return kernel;
+}
+
+// The eye's PSF on the torus: what it makes of one lit pixel at the origin, with the
+// filter applied on the tile's DFT grid (exactly periodic).
+std::vector<double> eye_on_torus(int n, const metrics::ViewingCondition& viewing) {
+  Frame<double> dot(n, n, 1, 0.0);
+  dot.at(0, 0) = 1.0;
+  return metrics::EyeFilter(n, n, viewing).see(dot).samples();
+}
+
+DitherMatrix generate(int n, std::vector<double> kernel, uint64_t seed) {
   const int total = n * n;
   std::vector<uint8_t> on(total, 0);
-  Energy energy(n, sigma);
+  Energy energy(n, std::move(kernel));
   // Initial pattern: about a tenth of the pixels, drawn with the counter-based generator.
   const int initial = std::max(1, total / 10);
   int placed = 0;
@@ -76,6 +93,7 @@ DitherMatrix void_and_cluster(int n, double sigma, uint64_t seed) {
   // Relax: move the tightest cluster into the largest void until that changes nothing.
   for (int guard = 0; guard < 4 * total; ++guard) {
     const int cluster = energy.tightest(on);
+    if (cluster < 0) break;  // never: the initial pattern has at least one pixel
     on[cluster] = 0;
     energy.add(cluster, -1.0);
     const int gap = energy.largest_void(on);
@@ -108,8 +126,29 @@ DitherMatrix void_and_cluster(int n, double sigma, uint64_t seed) {
   return m;
 }
 
-const DitherMatrix& blue_noise_64() {
+}  // namespace
+
+DitherMatrix void_and_cluster(int n, double sigma, uint64_t seed) {
+  check_size(n);
+  if (!(sigma >= 0.5 && sigma <= n)) {
+    throw Error(ErrorCode::kInvalidInput, "void-and-cluster sigma " + std::to_string(sigma) +
+                                              " px is outside [0.5, n]; Ulichney's is 1.5");
+  }
+  return generate(n, gaussian_on_torus(n, sigma), seed);
+}
+
+DitherMatrix void_and_cluster_for_eye(int n, const metrics::ViewingCondition& viewing, uint64_t seed) {
+  check_size(n);
+  return generate(n, eye_on_torus(n, viewing), seed);
+}
+
+const DitherMatrix& gaussian_blue_noise_64() {
   static const DitherMatrix matrix = void_and_cluster(64, 1.5, 1);
+  return matrix;
+}
+
+const DitherMatrix& blue_noise_64() {
+  static const DitherMatrix matrix = void_and_cluster_for_eye(64, metrics::ViewingCondition{}, 1);
   return matrix;
 }
 

@@ -2,20 +2,31 @@
 // itself: a seeded random pattern of ~10 % ones is relaxed by moving the tightest
 // cluster into the largest void until it is stable; then ranks are given by removing
 // tightest clusters (below the pattern) and filling largest voids (above it). "Tight"
-// and "void" are measured with a Gaussian of σ = 1.5 pixels on the torus, so the mask
-// tiles without seams.
+// and "void" are measured with a low-pass filter on the torus, so the mask tiles without
+// seams: Ulichney's Gaussian of σ = 1.5 pixels, or the eye's own filter at a declared
+// viewing condition (Näsänen, metrics::EyeFilter, periodic over the n×n tile), so each
+// pixel's rank is chosen to leave the least error that viewer sees.
 #pragma once
 
 #include <cstdint>
 
+#include "host/metrics/vision_filter.h"
 #include "host/quantize/ordered.h"
 
 namespace phosphor::quantize {
 
 // n in 4..256; deterministic for (n, sigma, seed).
 DitherMatrix void_and_cluster(int n, double sigma = 1.5, uint64_t seed = 1);
+// The same with the eye's filter at `viewing` as the energy filter.
+DitherMatrix void_and_cluster_for_eye(int n, const metrics::ViewingCondition& viewing, uint64_t seed = 1);
 
-// The registry's 64×64 mask (σ = 1.5, seed 1), generated once on first use.
+// The registry's 64×64 mask: void-and-cluster for the eye at the metrics' default viewing
+// condition (S = 3000), seed 1, generated once on first use. Against Ulichney's Gaussian
+// (σ = 1.5) it measured +0.18 dB HVS-PSNR bilevel and +0.21 dB on four levels over the
+// reference's eight images (docs/quantize.md).
 const DitherMatrix& blue_noise_64();
+// Ulichney's 64×64 mask (Gaussian σ = 1.5, seed 1), generated once on first use: DBS's
+// starting screen (dbs.h), which its figures and tests were measured from.
+const DitherMatrix& gaussian_blue_noise_64();
 
 }  // namespace phosphor::quantize

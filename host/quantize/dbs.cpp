@@ -153,7 +153,7 @@ LevelFrame direct_binary_search(const Frame<float>& linear, const LevelTable& le
                                 DbsStats* stats) {
   const auto start = Clock::now();
   const int w = linear.width(), h = linear.height();
-  LevelFrame out = o.start == DbsStart::kBlueNoise ? ordered_dither(linear, levels, blue_noise_64())
+  LevelFrame out = o.start == DbsStart::kBlueNoise ? ordered_dither(linear, levels, gaussian_blue_noise_64())
                                                    : error_diffusion(linear, levels, DiffusionOptions{});
   if (w == 0 || h == 0) return out;
   const LevelMap map(levels);

@@ -127,7 +127,7 @@ std::vector<Method> make_methods() {
                 clustered_dot_matrix(n));
   }
   all.push_back(Method{"bluenoise",
-                       "ordered dither with a 64x64 void-and-cluster blue-noise mask (sigma 1.5) generated here",
+                       "ordered dither with a 64x64 void-and-cluster blue-noise mask generated here, its energy filter the eye's at S = 3000",
                        [](const Frame<float>& f, const LevelTable& l, const Options&) {
                          return ordered_dither(f, l, blue_noise_64());
                        },

@@ -42,7 +42,7 @@ TEST(Dbs, EachPassLowersThePerceivedErrorAndBeatsItsStartAndFloydSteinberg) {
       if (i == final_start) continue;  // the final stage measures with another PSF
       EXPECT_LT(stats.error[i], stats.error[i - 1]) << "entry " << i << ", levels " << t.levels();
     }
-    const double start = hvs(image, ordered_dither(image, t, blue_noise_64()), t);
+    const double start = hvs(image, ordered_dither(image, t, gaussian_blue_noise_64()), t);
     const double fs = hvs(image, error_diffusion(image, t, {}), t);
     const double dbs = hvs(image, out, t);
     EXPECT_GT(dbs, start + 2.0) << "levels " << t.levels();
