@@ -1,6 +1,7 @@
 add_library(phosphor_shade
   default_scene.cpp
   features.cpp
+  kernel.cpp
   lighting.cpp
   mesh.cpp
   raster.cpp
@@ -18,7 +19,8 @@ target_link_libraries(phosphor_shade
   PRIVATE nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader Threads::Threads)
 # Identical results between the specialised kernels and the all-features path need the
 # same rounding in both: no fused multiply-add contraction, no fast-math reassociation.
-target_compile_options(phosphor_shade PRIVATE -ffp-contract=off)
+# errno is never read: sqrt may be one instruction per register.
+target_compile_options(phosphor_shade PRIVATE -ffp-contract=off -fno-math-errno)
 # The shading kernels are the hot path even in Debug/sanitizer builds (tests render frames).
-set_source_files_properties(renderer.cpp raster.cpp PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Debug>:-O1>")
+set_source_files_properties(renderer.cpp raster.cpp kernel.cpp PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Debug>:-O1>")
 phosphor_target_defaults(phosphor_shade)

@@ -5,6 +5,9 @@
 #include <cstdint>
 #include <numbers>
 
+// The scalar entry points run the kernel's lane code on one lane (see kernel.cpp).
+#pragma GCC diagnostic ignored "-Wpsabi"
+
 namespace phosphor::shade {
 
 namespace {
@@ -95,40 +98,14 @@ std::vector<LightSample> light_samples(const Light& l) {
   return out;
 }
 
-double fresnel_dielectric(double c, double ior) {
-  c = std::clamp(c, 0.0, 1.0);
-  const double sin_t2 = (1.0 - c * c) / (ior * ior);
-  if (sin_t2 >= 1.0) return 1.0;
-  const double ct = std::sqrt(1.0 - sin_t2);
-  const double rs = (c - ior * ct) / (c + ior * ct);
-  const double rp = (ct - ior * c) / (ct + ior * c);
-  const double f = 0.5 * (rs * rs + rp * rp);
-  return std::isfinite(f) ? f : 1.0;  // c = 0 and ct = 0 cannot both hold for ior ≥ 1
+double cos_power(const glm::dvec3& r, const glm::dvec3& v, double n) {
+  const glm::dvec3 diff = r - v;
+  return simd::cos_power(simd::splat(0.5 * glm::dot(diff, diff)), n)[0];
 }
 
-double specular_w(const SpecularCurve& w, double cos_theta) {
-  switch (w.kind) {
-    case SpecularCurve::Kind::kConstant:
-      return w.constant;
-    case SpecularCurve::Kind::kFresnel:
-      return w.scale * fresnel_dielectric(cos_theta, w.ior);
-    case SpecularCurve::Kind::kTable: {
-      const double theta = std::acos(std::clamp(cos_theta, 0.0, 1.0)) * (180.0 / std::numbers::pi);
-      const auto& t = w.table;
-      if (theta <= t.front().first) return t.front().second;
-      for (size_t i = 1; i < t.size(); ++i) {
-        if (theta <= t[i].first) {
-          const double span = t[i].first - t[i - 1].first;
-          const double f = span > 0 ? (theta - t[i - 1].first) / span : 1.0;
-          // a + f·(b − a): exact when both ends are equal.
-          return t[i - 1].second + f * (t[i].second - t[i - 1].second);
-        }
-      }
-      return t.back().second;
-    }
-  }
-  return 0.0;
-}
+double fresnel_dielectric(double c, double ior) { return simd::fresnel_dielectric(simd::splat(c), ior)[0]; }
+
+double specular_w(const SpecularCurve& w, double cos_theta) { return specular_w(w, simd::splat(cos_theta))[0]; }
 
 Rgb diffuse_term(const Material& m, const LightSample& light, const SurfacePoint& p) {
   const Incidence in = incidence(light, p.position);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "host/shade/scene.h"
+#include "host/shade/simd_math.h"
 
 namespace phosphor::shade {
 
@@ -37,20 +38,11 @@ inline double attenuation(double d, double d0) {
   return 1.0 / (den > 1e-300 ? den : 1e-300);
 }
 
-// cosⁿφ for unit vectors R and V, relative error ~1e-13 for every n in [0, 1e6]:
-// 1 − cos φ = |R − V|²/2 has no cancellation, and cosⁿφ = exp(n·log1p(−(1 − cos φ))).
-// Zero when cos φ ≤ 0; exactly 1 for n = 0 (the naive pow(0, 0) path is avoided).
-inline double cos_power(const glm::dvec3& r, const glm::dvec3& v, double n) {
-  const glm::dvec3 diff = r - v;
-  const double one_minus_cos = 0.5 * glm::dot(diff, diff);
-  if (!(one_minus_cos < 1.0)) return 0.0;
-  if (n == 0.0) return 1.0;
-  // log1p(−x) ≤ −x, so n·x > 745 already means the result is below the smallest double.
-  if (n * one_minus_cos > 745.0) return 0.0;
-  const double e = n * std::log1p(-one_minus_cos);
-  if (e < -745.0) return 0.0;  // below the smallest double: skip exp's work
-  return std::exp(e);
-}
+// cosⁿφ for unit vectors R and V, relative error ~1e-15 for every n in [0, 1e6]:
+// 1 − cos φ = |R − V|²/2 has no cancellation, and cosⁿφ = exp(n·log(1 − (1 − cos φ))).
+// Zero when cos φ ≤ 0; exactly 1 for n = 0 (the naive pow(0, 0) path is avoided). The
+// same lane code (simd_math.h) as the shading kernel.
+double cos_power(const glm::dvec3& r, const glm::dvec3& v, double n);
 
 // Direction to a light sample and its falloff f(d) at point p; `valid` is false when p
 // sits exactly on the light (no direction exists, so the sample adds nothing).
@@ -75,8 +67,35 @@ inline Incidence incidence(const LightSample& s, const glm::dvec3& p) {
   return {delta / d, attenuation(d, s.d0), true};
 }
 
-// w(θ) for cos θ = N·L in (0, 1].
+// w(θ) for cos θ = N·L in (0, 1]: a table is interpolated linearly in θ (degrees).
 double specular_w(const SpecularCurve& curve, double cos_theta);
+// The same for kLanes values of cos θ at once (the shading kernel's form).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+PHOSPHOR_LANES_INLINE simd::V specular_w(const SpecularCurve& w, simd::V cos_theta) {
+  switch (w.kind) {
+    case SpecularCurve::Kind::kConstant:
+      return simd::splat(w.constant);
+    case SpecularCurve::Kind::kFresnel:
+      return w.scale * simd::fresnel_dielectric(cos_theta, w.ior);
+    case SpecularCurve::Kind::kTable: {
+      const simd::V theta = simd::acos_degrees(cos_theta);
+      const auto& t = w.table;
+      simd::V out = simd::splat(t.front().second);  // θ ≤ the first angle
+      for (size_t i = 1; i < t.size(); ++i) {
+        const double span = t[i].first - t[i - 1].first;
+        if (!(span > 0)) continue;  // an empty segment is never the first one θ fits
+        const simd::M in = (theta > t[i - 1].first) & (theta <= t[i].first);
+        const simd::V f = (theta - t[i - 1].first) / span;
+        // a + f·(b − a): exact when both ends are equal.
+        out = simd::select(in, t[i - 1].second + f * (t[i].second - t[i - 1].second), out);
+      }
+      return simd::select(theta > t.back().first, simd::splat(t.back().second), out);
+    }
+  }
+  return simd::splat(0.0);
+}
+#pragma GCC diagnostic pop
 // The unpolarised Fresnel reflectance of a dielectric of index `ior` seen from air.
 double fresnel_dielectric(double cos_theta, double ior);
 

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "driver/error.h"
+#include "host/shade/kernel.h"
 #include "host/shade/lighting.h"
 #include "host/shade/mesh.h"
 #include "host/shade/raster.h"
@@ -27,146 +28,6 @@ using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
 }
-
-struct PreparedMaterial {
-  Rgb kd{0.0};
-  SpecularCurve curve;
-  double w_const = 0.0;
-  double exponent = 1.0;
-  bool has_specular = false;
-  const Texture* pattern = nullptr;
-  MappingBasis pattern_map;
-  const Texture* reflectivity = nullptr;
-  MappingBasis reflectivity_map;
-  const Texture* bump = nullptr;
-  MappingBasis bump_map;
-  double bump_height = 0.0;
-  double r = 1.0;
-  double refraction_shift = 0.0;
-};
-
-struct PreparedLight {
-  const std::vector<LightSample>* samples = nullptr;
-  const ShadowMap* map = nullptr;
-  const ShadowPattern* pattern = nullptr;
-  std::vector<const ShadowPolyhedra*> polyhedra;  // per sample; per-pixel test (polyhedra, or pattern fallback)
-  bool per_sample_test = false;                   // shadow kind is polyhedra
-};
-
-struct Prepared {
-  const Geometry* geometry = nullptr;
-  std::vector<PreparedMaterial> materials;
-  std::vector<PreparedLight> lights;
-  Rgb ambient{0.0};
-  glm::dvec3 eye{0.0};
-};
-
-glm::dvec3 safe_unit(const glm::dvec3& v, const glm::dvec3& fallback) {
-  const double l2 = glm::dot(v, v);
-  if (!(l2 > 1e-300) || !(l2 < 1e300)) return fallback;
-  return v * (1.0 / std::sqrt(l2));
-}
-
-// The model at one visible point of triangle `tri`, with the stages of F compiled in.
-// Every stage that F leaves out is absent from the machine code; every stage F keeps runs
-// with identity data (white pattern, flat bump, visibility 1) where a material or light
-// does not use it, so the forced all-features path gives bit-identical results.
-template <uint32_t F>
-struct Kernel {
-  static constexpr bool kColourPath = (F & kColour) != 0;
-  using C = std::conditional_t<kColourPath, Rgb, double>;
-
-  static C col(const Rgb& c) {
-    if constexpr (kColourPath) return c;
-    else return c.r;
-  }
-
-  static C shade(const Prepared& sc, uint32_t tri, float fb1, float fb2, glm::dvec3* normal_out) {
-    const Geometry& g = *sc.geometry;
-    const uint32_t* idx = &g.indices[3 * static_cast<size_t>(tri)];
-    const glm::dvec3& p0 = g.positions[idx[0]];
-    const glm::dvec3& p1 = g.positions[idx[1]];
-    const glm::dvec3& p2 = g.positions[idx[2]];
-    const double b1 = fb1, b2 = fb2, b0 = 1.0 - b1 - b2;
-    const glm::dvec3 p = p0 + b1 * (p1 - p0) + b2 * (p2 - p0);
-    glm::dvec3 face = glm::cross(p1 - p0, p2 - p0);  // unnormalised until shadows need it
-    const glm::dvec3 interpolated = b0 * g.normals[idx[0]] + b1 * g.normals[idx[1]] + b2 * g.normals[idx[2]];
-    const double n2 = glm::dot(interpolated, interpolated);
-    glm::dvec3 n = (n2 > 1e-300 && n2 < 1e300) ? interpolated * (1.0 / std::sqrt(n2)) : safe_unit(face, {0, 0, 1});
-    const glm::dvec3 to_eye = sc.eye - p;
-    // Seen from behind, a surface shows its other side.
-    if (glm::dot(face, to_eye) < 0) {
-      face = -face;
-      n = -n;
-    }
-    glm::dvec3 v{0.0};  // unit direction to the eye: only the specular term needs it
-    if constexpr ((F & kSpecular) != 0) v = safe_unit(to_eye, n);
-    if constexpr ((F & kShadows) != 0) face = safe_unit(face, n);
-    const uint32_t object = g.triangle_object[tri];
-    const PreparedMaterial& m = sc.materials[g.objects[object].material];
-    C kd = col(m.kd);
-    double w_scale = 1.0;
-    if constexpr ((F & kTextures) != 0) {
-      if (m.pattern) {
-        const glm::dvec2 uv = map_uv(m.pattern_map, p);
-        if constexpr (kColourPath) kd = kd * sample_rgb(*m.pattern, uv);
-        else kd = kd * sample(*m.pattern, uv, 0);
-      }
-      if (m.reflectivity) w_scale = sample(*m.reflectivity, map_uv(m.reflectivity_map, p), 0);
-    }
-    if constexpr ((F & kBump) != 0) {
-      if (m.bump) {
-        const UvFrame frame = map_uv_frame(m.bump_map, p);
-        n = bump_normal(n, frame, gradient(*m.bump, frame.uv) * m.bump_height);
-      }
-    }
-    if (normal_out) *normal_out = n;
-    C diffuse{0.0}, specular{0.0};
-    for (const PreparedLight& light : sc.lights) {
-      C ld{0.0}, ls{0.0};
-      const std::vector<LightSample>& samples = *light.samples;
-      bool per_sample = false;
-      if constexpr ((F & kShadows) != 0) {
-        per_sample = light.per_sample_test || (light.pattern && !light.pattern->covers(object));
-      }
-      for (size_t s = 0; s < samples.size(); ++s) {
-        const LightSample& smp = samples[s];
-        const Incidence in = incidence(smp, p);
-        if (!in.valid) continue;
-        const double n_dot_l = glm::dot(n, in.to_light);
-        if (!(n_dot_l > 0.0)) continue;
-        if constexpr ((F & kShadows) != 0) {
-          if (per_sample && light.polyhedra[s]->shadowed(p, tri)) continue;
-        }
-        const C intensity = col(smp.intensity);
-        ld += intensity * (in.falloff * n_dot_l);
-        if constexpr ((F & kSpecular) != 0) {
-          if (m.has_specular) {
-            double w;
-            if constexpr ((F & kSpecularCurve) != 0) w = specular_w(m.curve, n_dot_l);
-            else w = m.w_const;
-            if constexpr ((F & kTextures) != 0) w *= w_scale;
-            const glm::dvec3 r = 2.0 * n_dot_l * n - in.to_light;
-            ls += intensity * (in.falloff * w * cos_power(r, v, m.exponent));
-          }
-        }
-      }
-      if constexpr ((F & kShadows) != 0) {
-        // Visibility only where this light adds something (0·V = 0 either way).
-        if (ld != C{0.0} || ls != C{0.0}) {
-          double vis = 1.0;
-          if (light.map) vis = light.map->visibility(p, face);
-          else if (light.pattern && light.pattern->covers(object)) vis = light.pattern->visibility(object, p);
-          ld = ld * vis;
-          ls = ls * vis;
-        }
-      }
-      diffuse += ld;
-      specular += ls;
-    }
-    return kd * (col(sc.ambient) + diffuse) + specular;
-  }
-};
 
 // A shader result as a stored sample: NaN → 0, beyond float range → FLT_MAX; counted.
 inline float store(double v, size_t& replaced) {
@@ -200,10 +61,16 @@ struct ShadeJob {
 template <uint32_t F>
 size_t shade_frame(const ShadeJob& job) {
   const VisibilityBuffer& vb = *job.vb;
+  const Prepared& sc = *job.scene;
   constexpr int kRows = 8;
   const int chunks = (vb.height + kRows - 1) / kRows;
   std::vector<size_t> replaced(chunks, 0);
   parallel_for(chunks, job.threads, [&](int c) {
+    auto shader = batch_shader<F>(sc, [&](size_t i, const simd::V* out, int lane, const glm::dvec3&) {
+      const int x = static_cast<int>(i % vb.width), y = static_cast<int>(i / vb.width);
+      if constexpr ((F & kColour) != 0) write_pixel(*job.out, x, y, Rgb{out[0][lane], out[1][lane], out[2][lane]}, replaced[c]);
+      else write_pixel(*job.out, x, y, out[0][lane], replaced[c]);
+    });
     const int y1 = std::min(vb.height, (c + 1) * kRows);
     for (int y = c * kRows; y < y1; ++y) {
       for (int x = 0; x < vb.width; ++x) {
@@ -213,9 +80,10 @@ size_t shade_frame(const ShadeJob& job) {
           for (int ch = 0; ch < job.out->channels(); ++ch) job.out->at(x, y, ch) = 0.0f;
           continue;
         }
-        write_pixel(*job.out, x, y, Kernel<F>::shade(*job.scene, tri, vb.b1[i], vb.b2[i], nullptr), replaced[c]);
+        shader.add(tri, vb.b1[i], vb.b2[i], i);
       }
     }
+    shader.finish();
   });
   size_t total = 0;
   for (size_t r : replaced) total += r;
@@ -285,13 +153,11 @@ size_t blend_transparent(const BlendJob& job, size_t& fragments) {
   constexpr size_t kChunk = 512;
   parallel_for(static_cast<int>((n + kChunk - 1) / kChunk), threads, [&](int c) {
     const size_t j1 = std::min(n, (c + 1) * kChunk);
-    for (size_t j = c * kChunk; j < j1; ++j) {
+    auto shader = batch_shader<F>(*job.scene, [&](size_t j, const simd::V* it, int lane, const glm::dvec3& normal) {
+      if constexpr ((F & kColour) != 0) ts.colour[j] = Rgb{it[0][lane], it[1][lane], it[2][lane]};
+      else ts.colour[j].r = it[0][lane];
       const TransparentFragment& f = ts.fragments[j];
-      glm::dvec3 normal;
-      const auto it = Kernel<F>::shade(*job.scene, f.triangle, f.b1, f.b2, &normal);
-      if constexpr (std::is_same_v<std::decay_t<decltype(it)>, Rgb>) ts.colour[j] = it;
-      else ts.colour[j].r = it;
-      const PreparedMaterial& m = job.scene->materials[g.objects[g.triangle_object[f.triangle]].material];
+      const PreparedMaterial& m = job.scene->materials[material_of(*job.scene, f.triangle)];
       ts.source[j] = kOwnPixel;
       if (m.refraction_shift != 0.0) {
         const int x = static_cast<int>(f.pixel % out.width()), y = static_cast<int>(f.pixel / out.width());
@@ -300,7 +166,12 @@ size_t blend_transparent(const BlendJob& job, size_t& fragments) {
         const int by = std::clamp(static_cast<int>(std::lround(y - m.refraction_shift * h * glm::dot(normal, job.up))), 0, out.height() - 1);
         ts.source[j] = static_cast<uint32_t>(vb.index(bx, by));
       }
+    });
+    for (size_t j = c * kChunk; j < j1; ++j) {
+      const TransparentFragment& f = ts.fragments[j];
+      shader.add(f.triangle, f.b1, f.b2, j);
     }
+    shader.finish();
   });
 
   std::vector<size_t> replaced(tiles, 0);
@@ -472,7 +343,6 @@ void Renderer::render_into(Frame<float>& frame, int width, int height, const Ren
     PreparedMaterial p;
     p.kd = m.kd;
     p.curve = forced ? as_table(m.specular) : m.specular;
-    p.w_const = m.specular.constant;
     p.exponent = m.exponent;
     p.has_specular = forced || m.specular.kind != SpecularCurve::Kind::kConstant || m.specular.constant != 0.0;
     auto bind = [&](const TextureRef& ref, const Texture*& tex, MappingBasis& basis, const Texture& identity) {

@@ -1,0 +1,161 @@
+// Double-precision lanes for the shading kernel: a GCC vector of kLanes doubles and the
+// few functions the model needs on it (sqrt, exp of a non-positive argument, log(1 − x),
+// acos), written with plain arithmetic so every instruction set computes the same bits:
+// the shading TU is built without FMA contraction, and the kernel's entry points are
+// cloned per instruction set (kernel.cpp), so a lane op is one AVX2 instruction or two
+// SSE2 ones with identical results (4 lanes: GCC lowers wider generic vectors' masks and
+// selects to scalar code on AVX2). Double lanes, not float: cosⁿφ must keep
+// a relative error ≤ 1e-6 up to n = 1e6, which float log/exp cannot give.
+#pragma once
+
+#include <cstdint>
+#include <numbers>
+
+// Lane functions pass 32-byte vectors by value; they are always inlined, so the note GCC
+// gives about their calling convention without AVX-512 does not apply.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+namespace phosphor::shade::simd {
+
+inline constexpr int kLanes = 4;  // one AVX2 register
+// Explicitly aligned: the baseline target would give these types 16-byte alignment, and
+// the AVX2 clone's aligned loads need the full width.
+inline constexpr int kLaneBytes = kLanes * 8;
+typedef double V __attribute__((vector_size(kLaneBytes), aligned(kLaneBytes)));
+typedef int64_t M __attribute__((vector_size(kLaneBytes), aligned(kLaneBytes)));  // lane masks: −1 or 0
+typedef uint64_t U __attribute__((vector_size(kLaneBytes), aligned(kLaneBytes)));  // bit patterns
+
+#define PHOSPHOR_LANES_INLINE [[gnu::always_inline]] inline
+
+PHOSPHOR_LANES_INLINE V splat(double x) { return V{} + x; }
+PHOSPHOR_LANES_INLINE V select(M m, V a, V b) { return m ? a : b; }
+PHOSPHOR_LANES_INLINE V vmin(V a, V b) { return a < b ? a : b; }
+PHOSPHOR_LANES_INLINE V vmax(V a, V b) { return a > b ? a : b; }
+PHOSPHOR_LANES_INLINE bool any(M m) {
+  int64_t r = 0;
+  for (int i = 0; i < kLanes; ++i) r |= m[i];
+  return r != 0;
+}
+// Correctly rounded per lane (the TU is built with -fno-math-errno, so this is one
+// square-root instruction per register).
+PHOSPHOR_LANES_INLINE V vsqrt(V a) {
+  V r;
+  for (int i = 0; i < kLanes; ++i) r[i] = __builtin_sqrt(a[i]);
+  return r;
+}
+
+namespace detail {
+inline constexpr double kLn2Hi = 6.93147180369123816490e-01;  // ln 2 with 32 low zero bits: k·kLn2Hi is exact
+inline constexpr double kLn2Lo = 1.90821492927058770002e-10;
+inline constexpr double kShifter = 6755399441055744.0;        // 1.5·2⁵²: x + kShifter − kShifter = rint(x)
+inline constexpr double kTwo52 = 4503599627370496.0;           // 2⁵²: small integers live in its low mantissa bits
+inline constexpr double kExponentBias = kTwo52 + 1023.0;
+
+struct Coefficients {
+  double exp[14];    // 1/j!, j = 0..13
+  double atanh[12];  // 1/(2j + 1), j = 0..11
+  double asin[23];   // asin(t) = t·Σ asin[j]·t²ʲ
+};
+constexpr Coefficients make_coefficients() {
+  Coefficients c{};
+  double f = 1.0;
+  for (int j = 0; j < 14; ++j) {
+    if (j > 0) f /= j;
+    c.exp[j] = f;
+  }
+  for (int j = 0; j < 12; ++j) c.atanh[j] = 1.0 / (2 * j + 1);
+  double a = 1.0;  // (2j)!/(4ʲ (j!)² (2j + 1)) by its ratio to the previous term
+  for (int j = 0; j < 23; ++j) {
+    if (j > 0) a *= static_cast<double>((2 * j - 1) * (2 * j - 1)) / static_cast<double>((2 * j) * (2 * j + 1));
+    c.asin[j] = a;
+  }
+  return c;
+}
+inline constexpr Coefficients kC = make_coefficients();
+}  // namespace detail
+
+// e^e for e in [−745, 0] (callers clamp), relative error a few ulp; subnormal results
+// are formed by scaling in two steps.
+PHOSPHOR_LANES_INLINE V exp_nonpositive(V e) {
+  using namespace detail;
+  const V t = e * (1.0 / std::numbers::ln2) + kShifter;
+  const V k = t - kShifter;
+  const V r = (e - k * kLn2Hi) - k * kLn2Lo;  // |r| ≤ ln2/2: Taylor to r¹³ is below 2.3e-16
+  V p = splat(kC.exp[13]);
+  for (int j = 12; j >= 0; --j) p = p * r + kC.exp[j];
+  // 2ᵏ in two normal factors (k ≥ −1075): k₁ = rint(k/2), k₂ = k − k₁, each ≥ −538. The
+  // biased exponents are formed in the low mantissa bits of 2⁵² + 1023 + kᵢ.
+  const V k1 = (k * 0.5 + kShifter) - kShifter, k2 = k - k1;
+  const V s1 = (V)(((M)(k1 + kExponentBias) & 0x7ff) << 52);
+  const V s2 = (V)(((M)(k2 + kExponentBias) & 0x7ff) << 52);
+  return (p * s1) * s2;
+}
+
+// log(1 − x) for x in [0, 1 − 2⁻⁵³], relative error a few ulp also for tiny x (the
+// rounding of 1 − x is added back to first order, as log1p does).
+PHOSPHOR_LANES_INLINE V log_one_minus(V x) {
+  using namespace detail;
+  const V u = 1.0 - x;
+  const V correction = (-x - (u - 1.0)) / u;
+  const M bits = (M)u;
+  // u ≥ 2⁻⁵³ is normal and positive: its biased exponent, as a double, through 2⁵².
+  V k = (V)(((U)bits >> 52) | (U)splat(kTwo52)) - kExponentBias;
+  V m = (V)((bits & 0x000fffffffffffffLL) | 0x3ff0000000000000LL);  // [1, 2)
+  const M big = m > std::numbers::sqrt2;
+  m = select(big, m * 0.5, m);  // [√½, √2)
+  k = select(big, k + 1.0, k);
+  const V f = m - 1.0;           // exact
+  const V s = f / (2.0 + f);     // log m = 2·atanh(s), |s| ≤ 0.1716
+  const V z = s * s;
+  V p = splat(kC.atanh[11]);
+  for (int j = 10; j >= 1; --j) p = p * z + kC.atanh[j];
+  p = p * z;
+  const V log_m = 2.0 * (s + s * p);
+  return k * kLn2Hi + (log_m + (k * kLn2Lo + correction));
+}
+
+// acos(c) in degrees for c in [0, 1] (clamped), absolute error ~1e-14°:
+// asin series on t ≤ ½, through acos c = 2·asin √((1 − c)/2) above c = ½.
+PHOSPHOR_LANES_INLINE V acos_degrees(V c) {
+  using namespace detail;
+  c = vmin(vmax(c, splat(0.0)), splat(1.0));
+  const M high = c > 0.5;
+  const V t = select(high, vsqrt((1.0 - c) * 0.5), c);
+  const V z = t * t;
+  V p = splat(kC.asin[22]);
+  for (int j = 21; j >= 1; --j) p = p * z + kC.asin[j];
+  const V a = t + t * (p * z);
+  const V radians = select(high, 2.0 * a, std::numbers::pi / 2 - a);
+  return radians * (180.0 / std::numbers::pi);
+}
+
+// cosⁿφ from x = 1 − cos φ (≥ 0) as exp(n·log(1 − x)); 0 where cos φ ≤ 0 or the result
+// is below the smallest double, 1 for n = 0 (where cos φ > 0).
+PHOSPHOR_LANES_INLINE V cos_power(V x, double n) {
+  const M positive = x < 1.0;
+  if (n == 0.0) return select(positive, splat(1.0), splat(0.0));
+  // log(1 − x) ≤ −x, so n·x > 745 already means the result is below the smallest double.
+  const M live = positive & (n * x <= 745.0);
+  if (!any(live)) return splat(0.0);
+  const V e = n * log_one_minus(select(live, x, splat(0.5)));
+  const M representable = live & (e >= -745.0);
+  return select(representable, exp_nonpositive(vmax(e, splat(-745.0))), splat(0.0));
+}
+
+// The unpolarised Fresnel reflectance of a dielectric of index `ior` seen from air.
+PHOSPHOR_LANES_INLINE V fresnel_dielectric(V c, double ior) {
+  c = vmin(vmax(c, splat(0.0)), splat(1.0));
+  const V sin_t2 = (1.0 - c * c) / (ior * ior);
+  const M total = sin_t2 >= 1.0;
+  const V ct = vsqrt(vmax(1.0 - sin_t2, splat(0.0)));
+  const V rs = (c - ior * ct) / (c + ior * ct);
+  const V rp = (ct - ior * c) / (ct + ior * c);
+  const V f = 0.5 * (rs * rs + rp * rp);
+  const M finite = (f - f) == 0.0;  // NaN and ±inf give NaN; c = 0 and ct = 0 cannot both hold for ior ≥ 1
+  return select(total | ~finite, splat(1.0), f);
+}
+
+}  // namespace phosphor::shade::simd
+
+#pragma GCC diagnostic pop
