@@ -55,7 +55,6 @@ inline constexpr double kExponentBias = kTwo52 + 1023.0;
 struct Coefficients {
   double exp[14];    // 1/j!, j = 0..13
   double atanh[12];  // 1/(2j + 1), j = 0..11
-  double asin[23];   // asin(t) = t·Σ asin[j]·t²ʲ
 };
 constexpr Coefficients make_coefficients() {
   Coefficients c{};
@@ -65,14 +64,13 @@ constexpr Coefficients make_coefficients() {
     c.exp[j] = f;
   }
   for (int j = 0; j < 12; ++j) c.atanh[j] = 1.0 / (2 * j + 1);
-  double a = 1.0;  // (2j)!/(4ʲ (j!)² (2j + 1)) by its ratio to the previous term
-  for (int j = 0; j < 23; ++j) {
-    if (j > 0) a *= static_cast<double>((2 * j - 1) * (2 * j - 1)) / static_cast<double>((2 * j) * (2 * j + 1));
-    c.asin[j] = a;
-  }
   return c;
 }
 inline constexpr Coefficients kC = make_coefficients();
+inline constexpr double kAsinP[6] = {1.66666666666666657415e-01, -3.25565818622400915405e-01, 2.01212532134862925881e-01,
+                                     -4.00555345006794114027e-02, 7.91534994289814532176e-04, 3.47933107596021167570e-05};
+inline constexpr double kAsinQ[4] = {-2.40339491173441421878e+00, 2.02094576023350569471e+00, -6.88283971605453293030e-01,
+                                     7.70381505559019352791e-02};
 }  // namespace detail
 
 // e^e for e in [−745, 0] (callers clamp), relative error a few ulp; subnormal results
@@ -115,17 +113,18 @@ PHOSPHOR_LANES_INLINE V log_one_minus(V x) {
   return k * kLn2Hi + (log_m + (k * kLn2Lo + correction));
 }
 
-// acos(c) in degrees for c in [0, 1] (clamped), absolute error ~1e-14°:
-// asin series on t ≤ ½, through acos c = 2·asin √((1 − c)/2) above c = ½.
+// acos(c) in degrees for c in [0, 1] (clamped), absolute error ~1e-14°: asin on t ≤ ½,
+// through acos c = 2·asin √((1 − c)/2) above c = ½.
 PHOSPHOR_LANES_INLINE V acos_degrees(V c) {
   using namespace detail;
   c = vmin(vmax(c, splat(0.0)), splat(1.0));
   const M high = c > 0.5;
   const V t = select(high, vsqrt((1.0 - c) * 0.5), c);
+  // asin t = t + t·z·P(z)/Q(z), z = t² ≤ ¼ (the rational form of fdlibm's e_asin.c).
   const V z = t * t;
-  V p = splat(kC.asin[22]);
-  for (int j = 21; j >= 1; --j) p = p * z + kC.asin[j];
-  const V a = t + t * (p * z);
+  const V p = z * (kAsinP[0] + z * (kAsinP[1] + z * (kAsinP[2] + z * (kAsinP[3] + z * (kAsinP[4] + z * kAsinP[5])))));
+  const V q = 1.0 + z * (kAsinQ[0] + z * (kAsinQ[1] + z * (kAsinQ[2] + z * kAsinQ[3])));
+  const V a = t + t * (p / q);
   const V radians = select(high, 2.0 * a, std::numbers::pi / 2 - a);
   return radians * (180.0 / std::numbers::pi);
 }

@@ -18,6 +18,8 @@ int wrap(int i, int n) {
   const int r = i % n;
   return r < 0 ? r + n : r;
 }
+// wrap() without a division for the one index outside [0, n) a lookup can give (−1).
+int wrap_once(int i, int n) { return i >= 0 && i < n ? i : (i == -1 ? n - 1 : wrap(i, n)); }
 double lerp(double a, double b, double f) { return a + f * (b - a); }
 }  // namespace
 
@@ -98,8 +100,9 @@ double sample(const Texture& t, glm::dvec2 uv, int c) {
   const double y = wrap01(uv.y) * t.height - 0.5;
   const double fx0 = std::floor(x), fy0 = std::floor(y);
   const double fx = x - fx0, fy = y - fy0;
-  const int x0 = wrap(static_cast<int>(fx0), t.width), x1 = wrap(x0 + 1, t.width);
-  const int y0 = wrap(static_cast<int>(fy0), t.height), y1 = wrap(y0 + 1, t.height);
+  // x lies in [−½, width − ½), so the left texel is −1 (wraps to the last) to width − 1.
+  const int x0 = wrap_once(static_cast<int>(fx0), t.width), x1 = x0 + 1 < t.width ? x0 + 1 : 0;
+  const int y0 = wrap_once(static_cast<int>(fy0), t.height), y1 = y0 + 1 < t.height ? y0 + 1 : 0;
   auto at = [&](int xx, int yy) {
     return static_cast<double>(t.texels[(static_cast<size_t>(yy) * t.width + xx) * t.channels + c]);
   };
