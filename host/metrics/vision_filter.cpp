@@ -39,19 +39,21 @@ double nasanen_transfer(double cycles_per_pixel, const ViewingCondition& v) {
 }
 
 EyeFilter::EyeFilter(int width, int height, const ViewingCondition& v)
-    : along_x_(width), along_y_(height), gain_(static_cast<size_t>(width) * height) {
+    : along_x_(width), along_y_(height), gain_(static_cast<size_t>(height) * (width / 2 + 1)) {
   const double beta = nasanen_beta(v);
+  const int half = width / 2 + 1;
   for (int ky = 0; ky < height; ++ky) {
     const double fy = dft_frequency(ky, height);
-    for (int kx = 0; kx < width; ++kx) {
+    for (int kx = 0; kx < half; ++kx) {
       const double fx = dft_frequency(kx, width);
-      gain_[static_cast<size_t>(ky) * width + kx] = std::exp(-std::sqrt(fx * fx + fy * fy) / beta);
+      gain_[static_cast<size_t>(ky) * half + kx] = std::exp(-std::sqrt(fx * fx + fy * fy) / beta);
     }
   }
 }
 
 template <typename T>
 Frame<double> EyeFilter::apply(const Frame<T>& f) const {
+  using Complex = std::complex<double>;
   const int w = width(), h = height();
   if (f.width() != w || f.height() != h || f.channels() != 1) {
     throw Error(ErrorCode::kInvalidInput, "eye filter of " + std::to_string(w) + "x" + std::to_string(h) +
@@ -59,15 +61,48 @@ Frame<double> EyeFilter::apply(const Frame<T>& f) const {
                                               std::to_string(f.height()) + "x" + std::to_string(f.channels()) +
                                               " frame; it filters single-channel frames of its own size");
   }
-  std::vector<std::complex<double>> spectrum(f.samples().begin(), f.samples().end());
-  for (int y = 0; y < h; ++y) along_x_.forward(spectrum.data() + static_cast<size_t>(y) * w);
-  for (int x = 0; x < w; ++x) along_y_.forward(spectrum.data() + x, w);
-  for (size_t i = 0; i < spectrum.size(); ++i) spectrum[i] *= gain_[i];
-  for (int x = 0; x < w; ++x) along_y_.inverse(spectrum.data() + x, w);
-  for (int y = 0; y < h; ++y) along_x_.inverse(spectrum.data() + static_cast<size_t>(y) * w);
+  // The frame is real, so its spectrum is Hermitian: two rows go through one complex
+  // transform (a + ib), and only the columns kx = 0 … w/2 are filtered.
+  const int half = w / 2 + 1;
+  std::vector<Complex> spectrum(static_cast<size_t>(h) * half), row(w);
+  for (int y = 0; y < h; y += 2) {
+    const bool pair = y + 1 < h;
+    for (int x = 0; x < w; ++x) row[x] = Complex(f.at(x, y), pair ? static_cast<double>(f.at(x, y + 1)) : 0.0);
+    along_x_.forward(row.data());
+    Complex* a = spectrum.data() + static_cast<size_t>(y) * half;
+    Complex* b = pair ? a + half : nullptr;
+    for (int k = 0; k < half; ++k) {
+      const Complex z = row[k], zc = std::conj(row[(w - k) % w]);
+      a[k] = 0.5 * (z + zc);
+      if (pair) b[k] = Complex(0.0, -0.5) * (z - zc);
+    }
+  }
+  std::vector<Complex> column(h);
+  for (int kx = 0; kx < half; ++kx) {
+    for (int y = 0; y < h; ++y) column[y] = spectrum[static_cast<size_t>(y) * half + kx];
+    along_y_.forward(column.data());
+    for (int y = 0; y < h; ++y) column[y] *= gain_[static_cast<size_t>(y) * half + kx];
+    along_y_.inverse(column.data());
+    for (int y = 0; y < h; ++y) spectrum[static_cast<size_t>(y) * half + kx] = column[y];
+  }
   Frame<double> out(w, h, 1);
-  // H is real and even, so a real frame stays real: the imaginary parts are rounding.
-  for (size_t i = 0; i < spectrum.size(); ++i) out.samples()[i] = spectrum[i].real();
+  for (int y = 0; y < h; y += 2) {
+    const bool pair = y + 1 < h;
+    const Complex* a = spectrum.data() + static_cast<size_t>(y) * half;
+    const Complex* b = pair ? a + half : nullptr;
+    for (int k = 0; k < w; ++k) {
+      const bool mirrored = k >= half;
+      const Complex ak = mirrored ? std::conj(a[w - k]) : a[k];
+      const Complex bk = pair ? (mirrored ? std::conj(b[w - k]) : b[k]) : Complex(0.0, 0.0);
+      row[k] = ak + Complex(0.0, 1.0) * bk;
+    }
+    along_x_.inverse(row.data());
+    // H is real and even, so real rows stay real: what is left is rounding.
+    for (int x = 0; x < w; ++x) {
+      out.at(x, y) = row[x].real();
+      if (pair) out.at(x, y + 1) = row[x].imag();
+    }
+  }
   return out;
 }
 

@@ -44,7 +44,7 @@ class EyeFilter {
   Frame<double> apply(const Frame<T>& frame) const;
 
   Dft along_x_, along_y_;      // lengths width and height
-  std::vector<double> gain_;   // H at each DFT bin, row-major height × width
+  std::vector<double> gain_;   // H at the bins kx = 0 … width/2 (the rest mirror them), row-major
 };
 
 // The spatial PSF of the same model for DBS, which needs a small kernel: the 2-D inverse
