@@ -91,6 +91,46 @@ TEST_F(Cli, DemoWritesTheContractFilesAndTheyAgree) {
   for (const auto& e : report["errors"]) EXPECT_FALSE(e["viewing_condition"].get<std::string>().empty());
 }
 
+// The demo scene is grey: on a colour display its r, g, b are rendered (equal), so the
+// shade stage does not list colour as skipped; on a grey display it does.
+TEST_F(Cli, GreySceneOnAColourDisplayDoesNotSkipColour) {
+  auto shade_note = [&](const std::string& display) {
+    const fs::path out = dir_ / display;
+    const testing::CommandResult r = testing::run_phosphor("demo --display " + display + " --out " + out.string());
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    const auto report = nlohmann::json::parse(std::ifstream(out / "report.json"));
+    for (const auto& s : report["stages"]) {
+      if (s["name"] == "shade") return s["note"].get<std::string>();
+    }
+    ADD_FAILURE() << "no shade stage in " << display;
+    return std::string();
+  };
+  // The names after "skipped:", up to the next "; ", each followed by a space.
+  auto skipped_names = [](const std::string& note) {
+    const size_t from = note.find("skipped:");
+    if (from == std::string::npos) return std::string();
+    const size_t to = note.find(';', from);
+    return note.substr(from, to == std::string::npos ? std::string::npos : to - from) + " ";
+  };
+  const std::string colour = shade_note("rgb565-320x240");
+  EXPECT_EQ(skipped_names(colour).find(" colour "), std::string::npos) << colour;
+  EXPECT_NE(colour.find("colour output: the scene is grey, so r = g = b"), std::string::npos) << colour;
+  const std::string grey = shade_note(kDefaultDisplay);
+  EXPECT_NE(skipped_names(grey).find(" colour "), std::string::npos) << grey;
+  EXPECT_EQ(grey.find("colour output"), std::string::npos) << grey;
+}
+
+// With no device at all, a missing input is still what push reports (it reads its inputs
+// before looking for a device).
+TEST_F(Cli, PushNamesAMissingInputBeforeLookingForADevice) {
+  for (const char* to : {"usb", "hid", "sim:ssd1306-128x64"}) {
+    const testing::CommandResult r = testing::run_phosphor(std::string("push /nonexistent-input.png --to ") + to);
+    EXPECT_NE(r.exit_code, 0) << to;
+    EXPECT_NE(r.output.find("/nonexistent-input.png"), std::string::npos) << to << ": " << r.output;
+    EXPECT_EQ(r.output.find("push: "), std::string::npos) << to << ": " << r.output;
+  }
+}
+
 TEST_F(Cli, QuantizeAnImageAndRenderASceneFile) {
   fs::create_directories(dir_);
   Frame<uint8_t> img(64, 48, 1);

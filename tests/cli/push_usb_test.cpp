@@ -45,6 +45,20 @@ class PushUsb : public ::testing::Test {
   fs::path dir;
 };
 
+// Inputs are read before any device is opened: a missing image or a bad scene is the error,
+// even with a display plugged in, and the display is never connected.
+TEST_F(PushUsb, BadInputIsReportedBeforeTheDeviceIsOpened) {
+  plug("epd4-800x480");
+  std::ofstream(dir / "bad.json") << "{\"lights\": [";
+  for (const std::string& input : {(dir / "missing.png").string(), (dir / "bad.json").string()}) {
+    const testing::CommandResult r =
+        testing::run_phosphor("push " + (dir / "in.pgm").string() + " " + input + " --to usb");
+    EXPECT_NE(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find(input), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("push: usb:"), std::string::npos) << "connected before reading its input: " << r.output;
+  }
+}
+
 TEST_F(PushUsb, PushedFrameReachesTheUsbDisplayBitIdenticalToTheSimulatedTarget) {
   auto device = plug("epd4-800x480");
   const std::string in = (dir / "in.pgm").string();

@@ -69,6 +69,19 @@ Frame<float> grey_to_rgb(const Frame<float>& grey) {
   return rgb;
 }
 
+// What the shading used and what it left out. `colour` (unequal r, g, b in the scene) is
+// a shading feature; colour output of a grey scene is not skipped colour but r = g = b.
+std::string features_note(uint32_t features, bool colour_output) {
+  uint32_t unused = shade::kAllFeatures & ~features;
+  const bool grey_in_colour = colour_output && !(features & shade::kColour);
+  if (grey_in_colour) unused &= ~shade::kColour;
+  std::string used, skipped_names;
+  for (const auto& f : shade::feature_names(features)) used += " " + f;
+  for (const auto& f : shade::feature_names(unused)) skipped_names += " " + f;
+  return "features:" + (used.empty() ? std::string(" none") : used) + "; skipped:" + skipped_names +
+         (grey_in_colour ? "; colour output: the scene is grey, so r = g = b" : "");
+}
+
 }  // namespace
 
 Frame<float> load_for_display(const std::string& path, bool linear_input, const DisplaySpec& display) {
@@ -148,10 +161,7 @@ PipelineResult run_pipeline(const PipelineInput& in, const PipelineOptions& o) {
     shade::RenderOptions render;
     render.colour = d.is_colour();  // a colour display keeps r, g, b; otherwise luminance
     linear = shade::render(*in.scene, scene_w, scene_h, render, &stats);
-    std::string used, unused;
-    for (const auto& f : shade::feature_names(stats.features)) used += " " + f;
-    for (const auto& f : shade::feature_names(shade::kAllFeatures & ~stats.features)) unused += " " + f;
-    t.done("features:" + (used.empty() ? std::string(" none") : used) + "; skipped:" + unused);
+    t.done(features_note(stats.features, render.colour));
     // The renderer's own steps, each run or skipped with its reason.
     for (const auto& s : stats.stages) r.stages.push_back({"shade." + s.name, s.ran, s.milliseconds, s.note});
     skipped(r.stages, "load", "input is a scene");

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <thread>
 #include <unistd.h>
 
@@ -179,17 +180,37 @@ bool is_scene(const std::string& path) {
   return ext == ".json" || ext == ".JSON";
 }
 
-LevelFrame make_levels(const std::string& input, bool linear_image, const DisplaySpec& d,
+// An input as read before any device is opened, so that a missing or bad file is the
+// error a user sees rather than whatever the device search says: a scene parsed, or an
+// image decoded once to check it (it is decoded again for the display once that is known,
+// grey or colour).
+struct PushInput {
+  std::string path;
+  std::optional<shade::Scene> scene;
+};
+
+std::vector<PushInput> read_inputs(const std::vector<std::string>& paths, bool linear_image) {
+  std::vector<PushInput> inputs;
+  for (const std::string& path : paths) {
+    PushInput in{path, std::nullopt};
+    if (is_scene(path)) in.scene = shade::load_scene(path);
+    else load_linear_image(path, linear_image, false);
+    inputs.push_back(std::move(in));
+  }
+  return inputs;
+}
+
+LevelFrame make_levels(const PushInput& input, bool linear_image, const DisplaySpec& d,
                        const quantize::Method& method, const quantize::Options& q) {
   const int n = method.expand;
   const int w = (d.width + n - 1) / n, h = (d.height + n - 1) / n;
   Frame<float> linear;
-  if (is_scene(input)) {
+  if (input.scene) {
     shade::RenderOptions render;
     render.colour = d.is_colour();
-    linear = shade::render(shade::load_scene(input), w, h, render, nullptr);
+    linear = shade::render(*input.scene, w, h, render, nullptr);
   } else {
-    linear = fit_to_display(load_for_display(input, linear_image, d), w, h);
+    linear = fit_to_display(load_for_display(input.path, linear_image, d), w, h);
   }
   LevelFrame levels = quantize_for_display(method, linear, d, q);
   if (n > 1) levels = quantize::crop(levels, d.width, d.height);
@@ -213,6 +234,7 @@ int run_push(const PushFlags& f) {
   std::optional<DisplaySpec> display;
   if (!f.display.empty()) display = resolve_display(f.display);
   const quantize::Method& method = quantize::find_method(f.method);
+  const std::vector<PushInput> inputs = read_inputs(f.inputs, f.linear);
   PushTarget target = open_push_target(f.to, display);
   if (Status s = target.connect(); !s.ok()) {
     throw Error(s.code, "--to " + f.to + ": " + s.to_string());
@@ -225,7 +247,7 @@ int run_push(const PushFlags& f) {
   q.seed = f.seed;
   q.threads = f.threads;
   std::vector<LevelFrame> frames;
-  for (const std::string& input : f.inputs) frames.push_back(make_levels(input, f.linear, d, method, q));
+  for (const PushInput& input : inputs) frames.push_back(make_levels(input, f.linear, d, method, q));
 
   const bool tty = ::isatty(2) != 0;
   const size_t total = frames.size() * static_cast<size_t>(f.repeat);
