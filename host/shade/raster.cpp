@@ -1,5 +1,6 @@
 #include "host/shade/raster.h"
 
+#include <immintrin.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -404,6 +405,116 @@ inline float interpolate_key(const Setup& s, float l1, float l2) {
   return s.key[0] + l1 * (s.key[1] - s.key[0]) + l2 * (s.key[2] - s.key[0]);
 }
 
+// The visibility-buffer loop of raster_setup() four pixels at a time (AVX2). It takes a
+// setup only where its edge values stay within ±2^51 over the rectangle (true for any
+// triangle that is not far out in the guard band): there a 64-bit edge value converts to
+// double exactly, so the float made from it is the one the scalar loop makes, and every
+// later step is the same IEEE operation in the same order, so the buffer is bit-identical.
+// Returns false, having drawn nothing, for a setup outside that range.
+constexpr int kMinSimdWidth = 6;
+
+// int64 → double, exact for |v| < 2^51: add the bits of 2^52 + 2^51, subtract it as a double.
+__attribute__((target("avx2"))) inline __m256d exact_double(__m256i v) {
+  const __m256d magic = _mm256_set1_pd(6755399441055744.0);
+  return _mm256_sub_pd(_mm256_castsi256_pd(_mm256_add_epi64(v, _mm256_castpd_si256(magic))), magic);
+}
+
+__attribute__((target("avx2"))) bool raster_visibility_avx2(const Setup& s, int x0, int y0, int x1, int y1,
+                                                            float min_key, VisibilityBuffer& out) {
+  x0 = std::max(x0, s.bx0);
+  y0 = std::max(y0, s.by0);
+  x1 = std::min(x1, s.bx1);
+  y1 = std::min(y1, s.by1);
+  if (x0 > x1 || y0 > y1) return true;
+  // Small setups (a few pixels) cost more to set up for SIMD than they save: scalar.
+  if (x1 - x0 < kMinSimdWidth - 1) return false;
+  constexpr int64_t kExactLimit = int64_t{1} << 51;
+  const int i0[3] = {1, 2, 0}, i1[3] = {2, 0, 1};
+  int64_t e_row[3], step_x[3], step_y[3], bias[3];
+  const int64_t px = static_cast<int64_t>(x0) * kSub + kSub / 2;
+  const int64_t py = static_cast<int64_t>(y0) * kSub + kSub / 2;
+  const int64_t span_x = static_cast<int64_t>(x1 - x0 + 4) * kSub;  // lanes run up to 3 px past x1
+  const int64_t span_y = static_cast<int64_t>(y1 - y0 + 1) * kSub;
+  for (int e = 0; e < 3; ++e) {
+    const int64_t ax = s.x[i0[e]], ay = s.y[i0[e]], bx = s.x[i1[e]], by = s.y[i1[e]];
+    e_row[e] = (bx - ax) * (py - ay) - (by - ay) * (px - ax);
+    // An edge function is affine: its extremes over the rectangle are at the corners.
+    if (std::abs(e_row[e]) + std::abs(by - ay) * span_x + std::abs(bx - ax) * span_y + 1 >= kExactLimit) return false;
+    step_x[e] = -(by - ay) * kSub;
+    step_y[e] = (bx - ax) * kSub;
+    bias[e] = top_left(ax, ay, bx, by) ? 0 : -1;
+    e_row[e] += bias[e];
+  }
+  __m256i lane_step[3], group_step[3];
+  for (int e = 0; e < 3; ++e) {
+    lane_step[e] = _mm256_set_epi64x(3 * step_x[e], 2 * step_x[e], step_x[e], 0);
+    group_step[e] = _mm256_set1_epi64x(4 * step_x[e]);
+  }
+  const __m256i unbias1 = _mm256_set1_epi64x(-bias[1]), unbias2 = _mm256_set1_epi64x(-bias[2]);
+  const __m128 inv_area = _mm_set1_ps(s.inv_area);
+  const __m128 key0 = _mm_set1_ps(s.key[0]), dkey1 = _mm_set1_ps(s.key[1] - s.key[0]),
+               dkey2 = _mm_set1_ps(s.key[2] - s.key[0]);
+  const __m128 floor_key = _mm_set1_ps(min_key), one = _mm_set1_ps(1.0f);
+  const __m128 iw0 = _mm_set1_ps(s.inv_w[0]), iw1 = _mm_set1_ps(s.inv_w[1]), iw2 = _mm_set1_ps(s.inv_w[2]);
+  const __m128 o10 = _mm_set1_ps(s.ob1[0]), o11 = _mm_set1_ps(s.ob1[1]), o12 = _mm_set1_ps(s.ob1[2]);
+  const __m128 o20 = _mm_set1_ps(s.ob2[0]), o21 = _mm_set1_ps(s.ob2[1]), o22 = _mm_set1_ps(s.ob2[2]);
+  const __m128i triangle = _mm_set1_epi32(static_cast<int>(s.triangle));
+  const __m128i lane_bit = _mm_set_epi32(8, 4, 2, 1);
+  for (int y = y0; y <= y1; ++y) {
+    __m256i ev0 = _mm256_add_epi64(_mm256_set1_epi64x(e_row[0]), lane_step[0]);
+    __m256i ev1 = _mm256_add_epi64(_mm256_set1_epi64x(e_row[1]), lane_step[1]);
+    __m256i ev2 = _mm256_add_epi64(_mm256_set1_epi64x(e_row[2]), lane_step[2]);
+    const size_t row = out.index(0, y);
+    for (int x = x0; x <= x1; x += 4) {
+      // Sign bits: a lane is inside when no edge value is negative.
+      const int outside = _mm256_movemask_pd(_mm256_castsi256_pd(_mm256_or_si256(_mm256_or_si256(ev0, ev1), ev2)));
+      const int in_row = x1 - x >= 3 ? 0xf : (1 << (x1 - x + 1)) - 1;
+      const int inside = ~outside & in_row;
+      if (inside) {
+        const __m128 l1 = _mm_mul_ps(_mm256_cvtpd_ps(exact_double(_mm256_add_epi64(ev1, unbias1))), inv_area);
+        const __m128 l2 = _mm_mul_ps(_mm256_cvtpd_ps(exact_double(_mm256_add_epi64(ev2, unbias2))), inv_area);
+        const __m128 key = _mm_add_ps(_mm_add_ps(key0, _mm_mul_ps(l1, dkey1)), _mm_mul_ps(l2, dkey2));
+        const __m128i inside_mask = _mm_cmpeq_epi32(_mm_and_si128(_mm_set1_epi32(inside), lane_bit), lane_bit);
+        float* depth = out.depth.data() + row + x;
+        const __m128 old = _mm_maskload_ps(depth, inside_mask);
+        const __m128 nearer = _mm_and_ps(_mm_cmp_ps(key, old, _CMP_GT_OQ), _mm_cmp_ps(key, floor_key, _CMP_GE_OQ));
+        const __m128i write = _mm_and_si128(_mm_castps_si128(nearer), inside_mask);
+        if (_mm_movemask_ps(_mm_castsi128_ps(write))) {
+          _mm_maskstore_ps(depth, write, key);
+          _mm_maskstore_epi32(reinterpret_cast<int*>(out.triangle.data() + row + x), write, triangle);
+          const __m128 l0 = _mm_sub_ps(_mm_sub_ps(one, l1), l2);
+          const __m128 q0 = _mm_mul_ps(l0, iw0), q1 = _mm_mul_ps(l1, iw1), q2 = _mm_mul_ps(l2, iw2);
+          const __m128 inv_sum = _mm_div_ps(one, _mm_add_ps(_mm_add_ps(q0, q1), q2));
+          const __m128 c1 = _mm_mul_ps(q1, inv_sum), c2 = _mm_mul_ps(q2, inv_sum);
+          __m128 b1, b2;
+          if (!s.clipped) {
+            b1 = s.swapped ? c2 : c1;
+            b2 = s.swapped ? c1 : c2;
+          } else {
+            const __m128 c0 = _mm_sub_ps(_mm_sub_ps(one, c1), c2);
+            b1 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(c0, o10), _mm_mul_ps(c1, o11)), _mm_mul_ps(c2, o12));
+            b2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(c0, o20), _mm_mul_ps(c1, o21)), _mm_mul_ps(c2, o22));
+          }
+          _mm_maskstore_ps(out.b1.data() + row + x, write, b1);
+          _mm_maskstore_ps(out.b2.data() + row + x, write, b2);
+        }
+      }
+      ev0 = _mm256_add_epi64(ev0, group_step[0]);
+      ev1 = _mm256_add_epi64(ev1, group_step[1]);
+      ev2 = _mm256_add_epi64(ev2, group_step[2]);
+    }
+    e_row[0] += step_y[0];
+    e_row[1] += step_y[1];
+    e_row[2] += step_y[2];
+  }
+  return true;
+}
+
+bool cpu_has_avx2() {
+  static const bool yes = __builtin_cpu_supports("avx2");
+  return yes;
+}
+
 // Transforms every vertex and sets up the job's triangles into `setups`, `threads` slices in order.
 void setup_all(Context& c, std::vector<std::vector<Setup>>& setups) {
   const Geometry& g = *c.job.geometry;
@@ -490,6 +601,7 @@ int tile_count(int width, int height) {
 void rasterize(const RasterJob& job, VisibilityBuffer& out) {
   const float min_key = job.min_key;
   const bool clear = out.pending_clear;
+  const bool simd = job.simd && cpu_has_avx2();
   auto clear_tile = [&](int x0, int y0, int x1, int y1) {
     if (!clear) return;
     for (int y = y0; y <= y1; ++y) {
@@ -506,6 +618,7 @@ void rasterize(const RasterJob& job, VisibilityBuffer& out) {
         if (key > out.depth[p] && key >= min_key) out.depth[p] = key;
       });
     } else {
+      if (simd && raster_visibility_avx2(s, x0, y0, x1, y1, min_key, out)) return;
       raster_setup(s, x0, y0, x1, y1, [&](int x, int y, float l1, float l2) {
         const float key = interpolate_key(s, l1, l2);
         const size_t p = out.index(x, y);

@@ -68,6 +68,7 @@ struct RasterJob {
   bool cull_back_faces = false;  // of closed objects (their back faces are never seen)
   int threads = 1;
   RasterScratch* scratch = nullptr;  // optional: reused working memory
+  bool simd = true;  // the AVX2 visibility loop where the CPU has it; false: the scalar loop it matches bit for bit
 };
 
 // Depth-tested rasterization of the job's triangles into `out` (already reset).

@@ -73,13 +73,12 @@ size_t shade_frame(const ShadeJob& job) {
     });
     const int y1 = std::min(vb.height, (c + 1) * kRows);
     for (int y = c * kRows; y < y1; ++y) {
+      // The frame may hold an older image: clear the row (in cache, on this thread) first.
+      std::fill(job.out->row(y), job.out->row(y) + static_cast<size_t>(vb.width) * job.out->channels(), 0.0f);
       for (int x = 0; x < vb.width; ++x) {
         const size_t i = vb.index(x, y);
         const uint32_t tri = vb.triangle[i];
-        if (tri == kNoTriangle) {  // background: no light reaches the eye (the frame may hold an older one)
-          for (int ch = 0; ch < job.out->channels(); ++ch) job.out->at(x, y, ch) = 0.0f;
-          continue;
-        }
+        if (tri == kNoTriangle) continue;  // background: no light reaches the eye
         shader.add(tri, vb.b1[i], vb.b2[i], i);
       }
     }

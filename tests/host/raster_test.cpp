@@ -25,7 +25,7 @@ std::vector<uint32_t> all_triangles(const Geometry& g) {
 }
 
 VisibilityBuffer draw(const Geometry& g, int w, int h, int threads = 1, bool cull = false,
-                      Projection proj = Projection::kOrthographic, glm::dmat4 vp = glm::dmat4(1.0)) {
+                      Projection proj = Projection::kOrthographic, glm::dmat4 vp = glm::dmat4(1.0), bool simd = true) {
   const std::vector<uint32_t> tris = all_triangles(g);
   RasterJob job;
   job.geometry = &g;
@@ -34,6 +34,7 @@ VisibilityBuffer draw(const Geometry& g, int w, int h, int threads = 1, bool cul
   job.projection = proj;
   job.threads = threads;
   job.cull_back_faces = cull;
+  job.simd = simd;
   VisibilityBuffer vb;
   vb.reset(w, h);
   rasterize(job, vb);
@@ -94,6 +95,48 @@ TEST(Raster, ThreadCountDoesNotChangeTheResult) {
   EXPECT_EQ(one.triangle, two.triangle);
   EXPECT_EQ(one.depth, two.depth);
   EXPECT_EQ(one.b1, two.b1);
+}
+
+TEST(Raster, SimdLoopMatchesTheScalarLoopBitForBit) {
+  // Big triangles (the floor, clipped at the near plane and the guard band), small ones
+  // (a finely tessellated sphere), and random slivers far beyond the frame, on a frame whose
+  // width is no multiple of the four-pixel groups.
+  Scene s = default_scene();
+  s.spheres[0].triangles = 20000;
+  s.planes[0].half_size = 400.0;
+  Mesh slivers;
+  uint64_t state = 12345;
+  auto next = [&] {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  for (int t = 0; t < 300; ++t) {
+    for (int k = 0; k < 3; ++k) {
+      slivers.positions.push_back({(next() - 0.5) * (t < 50 ? 400.0 : 6.0), next() * 3.0, (next() - 0.5) * 6.0});
+      slivers.normals.push_back({0, 1, 0});
+      slivers.indices.push_back(static_cast<uint32_t>(slivers.positions.size() - 1));
+    }
+  }
+  const Geometry g = build_geometry(s);
+  const Geometry extra = geometry_of({slivers});
+  for (const Camera& cam : {s.camera, Camera{{0.0, 0.3, 2.5}, {0.0, 0.2, 0.0}, {0, 1, 0}, 70.0, 0.05, 500.0}}) {
+    for (const Geometry* geo : std::vector<const Geometry*>{&g, &extra}) {
+      const int w = 203, h = 131;
+      const glm::dmat4 vp = view_projection(cam, w, h);
+      const VisibilityBuffer a = draw(*geo, w, h, 2, true, Projection::kPerspective, vp, true);
+      const VisibilityBuffer b = draw(*geo, w, h, 2, true, Projection::kPerspective, vp, false);
+      ASSERT_EQ(a.triangle, b.triangle);
+      ASSERT_EQ(a.depth, b.depth);
+      size_t drawn = 0;
+      for (size_t i = 0; i < a.triangle.size(); ++i) {
+        if (a.triangle[i] == kNoTriangle) continue;
+        ++drawn;
+        ASSERT_EQ(a.b1[i], b.b1[i]) << "pixel " << i;
+        ASSERT_EQ(a.b2[i], b.b2[i]) << "pixel " << i;
+      }
+      EXPECT_GT(drawn, static_cast<size_t>(w * h / 10));
+    }
+  }
 }
 
 TEST(Raster, BarycentricsAreInsideTheTriangle) {
