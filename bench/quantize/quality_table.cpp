@@ -1,6 +1,6 @@
 // The quality table: mean error figures of quantizer methods over a set of images, in
 // linear light, on a bilevel display and on four levels spaced evenly in sRGB codes.
-//   quality_table DIR [--levels 2|4] [--methods a,b,c] [--passes N] [--warmup R] [--per-image 1] [--rounding-bias N]
+//   quality_table DIR [--levels 2|4] [--methods a,b,c] [--passes N] [--warmup R] [--rounds N] [--tile N] [--kicks N] [--descents N] [--margin N] [--per-image 1] [--rounding-bias N]
 // DIR holds the reference's eight test images (Debian's python3-skimage ships them in
 // .../skimage/data): camera, astronaut, moon, coins, brick, grass, coffee, chelsea.
 // Colour images become grey as the reference's baselines made them (halftoning.md §3:
@@ -99,7 +99,7 @@ void print_rounding_bias(const std::vector<Frame<float>>& images, const LevelTab
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: quality_table IMAGE_DIR [--levels 2|4] [--methods a,b,c] [--passes N] [--warmup R] [--per-image 1] [--rounding-bias N]\n");
+    std::fprintf(stderr, "usage: quality_table IMAGE_DIR [--levels 2|4] [--methods a,b,c] [--passes N] [--warmup R] [--rounds N] [--tile N] [--kicks N] [--descents N] [--margin N] [--per-image 1] [--rounding-bias N]\n");
     return 2;
   }
   const std::string dir = argv[1];
@@ -107,6 +107,7 @@ int main(int argc, char** argv) {
   bool per_image = false;
   int rounding_n = 0;
   double warmup = quantize::DbsOptions{}.warmup_ratio;
+  quantize::DbsPerturbation perturbation;
   std::string list =
       "threshold,random,ordered2,bayer8,bluenoise,clustered8,cell2,cell4,cell4-random,fs,fs-serpentine,jjn,stucki,"
       "burkes,sierra3,sierra2,sierra-lite,atkinson,ostromoukhov,zhoufang,dbs";
@@ -116,6 +117,11 @@ int main(int argc, char** argv) {
     else if (flag == "--methods") list = argv[i + 1];
     else if (flag == "--passes") passes = std::atoi(argv[i + 1]);
     else if (flag == "--warmup") warmup = std::atof(argv[i + 1]);
+    else if (flag == "--rounds") perturbation.rounds = std::atoi(argv[i + 1]);
+    else if (flag == "--tile") perturbation.tile = std::atoi(argv[i + 1]);
+    else if (flag == "--kicks") perturbation.kicks = std::atoi(argv[i + 1]);
+    else if (flag == "--descents") perturbation.descents = std::atoi(argv[i + 1]);
+    else if (flag == "--margin") perturbation.margin = std::atoi(argv[i + 1]);
     else if (flag == "--rounding-bias") rounding_n = std::atoi(argv[i + 1]);
     else if (flag == "--per-image") per_image = std::atoi(argv[i + 1]) != 0;
     else {
@@ -141,9 +147,10 @@ int main(int argc, char** argv) {
       // Not registry methods: "dbs-fs" starts DBS from Floyd-Steinberg instead of blue
       // noise (it inherits FS's fixed-point behaviour on levels closer than 2^-16);
       // "dbs-single" skips the coarse-to-fine warm-up stage. "dbs" itself runs the registry's
-      // DBS with --passes and --warmup (the warm-up ratio of S) applied.
+      // DBS with --passes, --warmup (the warm-up ratio of S) and the perturbation flags applied.
       quantize::DbsOptions dbs_options;
       dbs_options.max_passes = passes;
+      dbs_options.perturbation = perturbation;
       if (name == "dbs-fs") dbs_options.start = quantize::DbsStart::kFloydSteinberg;
       dbs_options.warmup_ratio = name == "dbs-single" ? 0 : warmup;
       quantize::Method variant{name, "", [dbs_options](const Frame<float>& f, const LevelTable& l, const quantize::Options&) {

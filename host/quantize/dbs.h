@@ -12,6 +12,13 @@
 // by `warmup_ratio`, a narrower PSF that weighs fine detail and edges more) and then for
 // the declared viewer reaches a lower minimum of the declared viewer's error: measured
 // on the reference images, +0.4 dB bilevel and +0.8 dB on four levels (docs/quantize.md).
+//
+// Iterated local search: the final stage's minimum is then perturbed tile by tile — a
+// few pixels of a tile toggled, the search re-run over the tile and a margin — and a
+// tile's result is kept only where the exact change of E is negative, else undone. This
+// escapes minima that no single toggle or swap leaves (docs/quantize.md has the gain
+// per round). The kicked pixels come from a counter-based hash, so the output is
+// deterministic.
 #pragma once
 
 #include <vector>
@@ -28,6 +35,14 @@ enum class DbsStart {
   kFloydSteinberg,  // FS raster: a lower starting error, but FS's own textures
 };
 
+struct DbsPerturbation {
+  int rounds = 1;    // rounds over the image after the final stage converged (0: none)
+  int tile = 4;      // tiles of tile × tile pixels, the grid shifted each round
+  int kicks = 1;     // pixels toggled per tile
+  int descents = 3;  // at most this many search passes over the tile and its margin
+  int margin = 1;    // pixels around the tile the re-descent may change
+};
+
 struct DbsOptions {
   DbsStart start = DbsStart::kBlueNoise;
   metrics::ViewingCondition viewing;  // the eye model DBS optimises for (S = 3000)
@@ -36,6 +51,7 @@ struct DbsOptions {
   int max_passes = 8;                // per stage
   double budget_ms = 0.0;            // stop after the pass that crosses it (0: none), both stages together
   double stop_fraction = 0.0005;     // a stage ends when fewer pixels than this change in a pass
+  DbsPerturbation perturbation;      // after the final stage; the budget stops it too
 };
 
 struct DbsStats {
@@ -44,7 +60,9 @@ struct DbsStats {
   std::vector<size_t> changes;     // accepted changes per pass
   // E / N under the PSF the stage optimises: index 0 the start, then after each pass;
   // the final stage's own start follows the warm-up passes (warmup_passes + 1 entries first).
+  // then one entry per perturbation round.
   std::vector<double> error;
+  std::vector<size_t> perturbations_kept;  // tiles kept per perturbation round
 };
 
 LevelFrame direct_binary_search(const Frame<float>& linear, const LevelTable& levels, const DbsOptions& options,

@@ -148,8 +148,8 @@ std::vector<Method> make_methods() {
   zhoufang.seeded = true;
   all.push_back(std::move(zhoufang));
   Method dbs{"dbs",
-             "direct binary search, Nasanen HVS at S = 3000, toggle + swap, from the blue-noise screen "
-             "(quality reference; dbs_passes / time budget)",
+             "direct binary search, Nasanen HVS at S = 3000, toggle + swap, from the blue-noise screen, "
+             "then a round of perturb-and-re-descend (quality reference; dbs_passes / time budget)",
              [](const Frame<float>& f, const LevelTable& l, const Options& o) {
                DbsOptions d;
                d.max_passes = o.dbs_passes;

@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <utility>
 
+#include "driver/error.h"
 #include "host/metrics/error_metrics.h"
 #include "host/quantize/blue_noise.h"
 #include "host/quantize/error_diffusion.h"
@@ -35,8 +38,10 @@ TEST(Dbs, EachPassLowersThePerceivedErrorAndBeatsItsStartAndFloydSteinberg) {
     const LevelFrame out = direct_binary_search(image, t, o, &stats);
     ASSERT_GE(stats.warmup_passes, 1);
     ASSERT_GE(stats.passes - stats.warmup_passes, 1);
-    // Two stages, each with its own start entry, then one entry per pass.
-    ASSERT_EQ(stats.error.size(), static_cast<size_t>(stats.passes) + 2);
+    // Two stages, each with its own start entry, one entry per pass, then one per
+    // perturbation round.
+    ASSERT_EQ(stats.perturbations_kept.size(), static_cast<size_t>(o.perturbation.rounds));
+    ASSERT_EQ(stats.error.size(), static_cast<size_t>(stats.passes) + 2 + stats.perturbations_kept.size());
     const size_t final_start = static_cast<size_t>(stats.warmup_passes) + 1;
     for (size_t i = 1; i < stats.error.size(); ++i) {
       if (i == final_start) continue;  // the final stage measures with another PSF
@@ -67,10 +72,62 @@ TEST(Dbs, TheTimeBudgetStopsEachStageAfterOnePass) {
   const Frame<float> image = smooth_image(48, 48);
   DbsOptions o;
   o.budget_ms = 1e-6;  // crossed by the first pass of each stage
+  o.perturbation.rounds = 5;
   DbsStats stats;
   direct_binary_search(image, LevelTable::linear(2), o, &stats);
   EXPECT_EQ(stats.warmup_passes, 1);
   EXPECT_EQ(stats.passes, 2);
+  EXPECT_TRUE(stats.perturbations_kept.empty());  // no time left for them
+}
+
+// Each perturbation round keeps only tiles whose exact error change is negative, so the
+// error falls round by round, below the converged search's; the kicks come from a hash
+// of the round and tile, so two runs give the same halftone.
+TEST(Dbs, PerturbationRoundsLowerTheErrorBelowTheConvergedSearchDeterministically) {
+  const Frame<float> image = smooth_image(56, 48);
+  for (const LevelTable& t : {LevelTable::linear(2), LevelTable::from_table({0.0, 0.1, 0.4, 1.0})}) {
+    DbsOptions none;
+    none.perturbation.rounds = 0;
+    none.max_passes = 30;  // converged: fewer than 0.05 % of the pixels change in its last pass
+    DbsStats converged;
+    const LevelFrame plain = direct_binary_search(image, t, none, &converged);
+    ASSERT_LT(converged.changes.back(), 0.0005 * 56 * 48) << "levels " << t.levels();
+
+    DbsOptions o = none;
+    o.perturbation.rounds = 3;
+    DbsStats stats;
+    const LevelFrame perturbed = direct_binary_search(image, t, o, &stats);
+    ASSERT_EQ(stats.perturbations_kept.size(), 3u);
+    const size_t first_round = stats.error.size() - 3;
+    EXPECT_DOUBLE_EQ(stats.error[first_round - 1], converged.error.back()) << "the same search before the rounds";
+    for (size_t i = first_round; i < stats.error.size(); ++i) {
+      EXPECT_GT(stats.perturbations_kept[i - first_round], 0u) << "round " << i - first_round;
+      EXPECT_LT(stats.error[i], stats.error[i - 1]) << "round " << i - first_round << ", levels " << t.levels();
+    }
+    EXPECT_GT(hvs(image, perturbed, t), hvs(image, plain, t)) << "levels " << t.levels();
+    EXPECT_EQ(direct_binary_search(image, t, o), perturbed) << "levels " << t.levels();
+  }
+}
+
+// The tile grid is shifted each round and clipped at the edges: every tile size, frames
+// narrower than a tile or than the PSF, and one-pixel frames stay in bounds (the ASan
+// build runs this) and end no worse than they started.
+TEST(Dbs, PerturbationHandlesTilesLargerThanTheFrameAndTinyFrames) {
+  for (const auto& [w, h] : {std::pair{1, 1}, std::pair{3, 17}, std::pair{17, 2}, std::pair{40, 9}}) {
+    const Frame<float> image = smooth_image(w, h);
+    for (int tile : {1, 4, 7, 64}) {
+      DbsOptions o;
+      o.perturbation.rounds = 2;
+      o.perturbation.tile = tile;
+      o.perturbation.margin = 2;
+      DbsStats stats;
+      const LevelFrame out = direct_binary_search(image, LevelTable::linear(2), o, &stats);
+      ASSERT_EQ(out.width(), w);
+      ASSERT_EQ(out.height(), h);
+      ASSERT_EQ(stats.perturbations_kept.size(), 2u);
+      EXPECT_LE(stats.error.back(), stats.error[stats.error.size() - 3] + 1e-12) << w << "x" << h << " tile " << tile;
+    }
+  }
 }
 
 TEST(Dbs, FlatFieldKeepsItsMeanAndPassesAreAKnob) {
@@ -103,6 +160,25 @@ TEST(BlueNoise, VoidAndClusterIsAPermutationWithNoLowFrequencyClumps) {
       }
       EXPECT_GE(count, 1);
       EXPECT_LE(count, 8);
+    }
+  }
+}
+
+TEST(Dbs, PerturbationSettingsOutsideTheirRangesAreRejected) {
+  const Frame<float> image = smooth_image(8, 8);
+  for (int which = 0; which < 5; ++which) {
+    DbsOptions o;
+    if (which == 0) o.perturbation.rounds = -1;
+    if (which == 1) o.perturbation.tile = 0;
+    if (which == 2) o.perturbation.kicks = o.perturbation.tile * o.perturbation.tile + 1;
+    if (which == 3) o.perturbation.descents = -1;
+    if (which == 4) o.perturbation.margin = 65;
+    try {
+      direct_binary_search(image, LevelTable::linear(2), o);
+      ADD_FAILURE() << "setting " << which << " accepted";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ErrorCode::kInvalidInput);
+      EXPECT_NE(std::string(e.what()).find("DBS perturbation"), std::string::npos) << e.what();
     }
   }
 }
