@@ -102,15 +102,19 @@ double ShadowMap::visibility(const glm::dvec3& p, const glm::dvec3& normal) cons
     q_dist = glm::dot(q - ortho_origin_, ortho_axis_);
   } else {
     const glm::dvec3 d = q - light_.position;
-    face = &faces_[cube_face(d)];
-    q_dist = glm::length(d);
+    const int k = cube_face(d);
+    face = &faces_[k];
     // Stored keys are 1/w, w the distance along the face axis; compare in that measure.
-    q_dist = std::abs(glm::dot(d, kAxis[cube_face(d)]));
+    q_dist = std::abs(glm::dot(d, kAxis[k]));
   }
-  const glm::dvec4 c = face->view_projection * glm::dvec4(q, 1.0);
-  if (!(c.w > 0)) return 1.0;
-  const double u = (c.x / c.w * 0.5 + 0.5) * size_ - 0.5;
-  const double v = (0.5 - c.y / c.w * 0.5) * size_ - 0.5;
+  // Clip x, y and w of q, summed as glm's matrix product does (z is not needed: the
+  // depth compare uses distances).
+  const glm::dmat4& m = face->view_projection;
+  auto clip = [&](int r) { return (m[0][r] * q.x + m[1][r] * q.y) + (m[2][r] * q.z + m[3][r]); };
+  const double cx = clip(0), cy = clip(1), cw = clip(3);
+  if (!(cw > 0)) return 1.0;
+  const double u = (cx / cw * 0.5 + 0.5) * size_ - 0.5;
+  const double v = (0.5 - cy / cw * 0.5) * size_ - 0.5;
   if (!std::isfinite(u) || !std::isfinite(v)) return 1.0;
   const double fu = std::floor(u), fv = std::floor(v);
   const double tu = u - fu, tv = v - fv;
@@ -122,8 +126,9 @@ double ShadowMap::visibility(const glm::dvec3& p, const glm::dvec3& normal) cons
     return q_dist <= distance_of_key(key) + depth_bias ? 1.0 : 0.0;
   };
   const int x0 = static_cast<int>(fu), y0 = static_cast<int>(fv);
-  const double top = lit(x0, y0) + tu * (lit(x0 + 1, y0) - lit(x0, y0));
-  const double bottom = lit(x0, y0 + 1) + tu * (lit(x0 + 1, y0 + 1) - lit(x0, y0 + 1));
+  const double l00 = lit(x0, y0), l10 = lit(x0 + 1, y0), l01 = lit(x0, y0 + 1), l11 = lit(x0 + 1, y0 + 1);
+  const double top = l00 + tu * (l10 - l00);
+  const double bottom = l01 + tu * (l11 - l01);
   return top + tv * (bottom - top);
 }
 
