@@ -150,11 +150,4 @@ void shade_batch(const Prepared& sc, uint32_t features, SurfaceBatch& b, V out[3
   shade_lanes(sc, variant, b, out);
 }
 
-const char* shade_batch_isa() {
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-  if (__builtin_cpu_supports("avx2")) return "avx2";
-#endif
-  return "sse2";
-}
-
 }  // namespace phosphor::shade

@@ -190,7 +190,4 @@ BatchShader<F, Emit> batch_shader(const Prepared& sc, Emit emit) {
   return BatchShader<F, Emit>(sc, std::move(emit));
 }
 
-// Which instruction set shade_batch runs on this machine ("avx2" or "sse2").
-const char* shade_batch_isa();
-
 }  // namespace phosphor::shade
