@@ -68,7 +68,9 @@ void expect_consistent_report(const fs::path& out) {
 }
 
 TEST_F(ReportCli, DemoSceneWritesCsvJsonSvgAndShowsProgress) {
-  const testing::CommandResult r = phosphor("report --repeats 2 --out " + (dir_ / "o").string());
+  // The embedded default scene on the smallest preset: the test is about the files, not the size.
+  const testing::CommandResult r =
+      phosphor("report --repeats 2 --display ssd1306-128x64 --out " + (dir_ / "o").string());
   ASSERT_EQ(r.exit_code, 0) << r.output << r.error;
   EXPECT_NE(r.error.find("100%"), std::string::npos) << "progress bar on stderr: " << r.error;
   expect_consistent_report(dir_ / "o");
@@ -87,7 +89,7 @@ TEST_F(ReportCli, ImageInputAndQuietRun) {
     for (int x = 0; x < 64; ++x) img.at(x, y) = static_cast<uint8_t>(x * 4);
   write_png((dir_ / "ramp.png").string(), img);
   const testing::CommandResult r = phosphor("report " + (dir_ / "ramp.png").string() +
-                               " --repeats 1 --quiet --out " + (dir_ / "o").string());
+                               " --repeats 1 --quiet --display ssd1306-128x64 --out " + (dir_ / "o").string());
   ASSERT_EQ(r.exit_code, 0) << r.output << r.error;
   EXPECT_EQ(r.error, "");
   expect_consistent_report(dir_ / "o");

@@ -30,7 +30,7 @@ std::vector<Complex> signal(int n) {
 }
 
 TEST(Dft, MatchesTheDefinitionForPowersOfTwoAndOtherLengths) {
-  for (int n : {1, 2, 3, 5, 8, 12, 64, 97, 300, 451}) {
+  for (int n : {1, 2, 3, 4, 5, 7, 8, 12, 16, 49, 64, 97, 300, 451, 480, 640, 1001}) {
     const std::vector<Complex> x = signal(n), want = naive_dft(x);
     std::vector<Complex> got = x;
     Dft(n).forward(got.data());
