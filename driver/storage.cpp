@@ -160,6 +160,25 @@ double intensity_of_stored(const DisplaySpec& spec, uint32_t value) {
   return 0.0;
 }
 
+std::vector<float> shown_level_light(const DisplaySpec& spec, int channel) {
+  if (spec.is_colour()) {
+    // A colour display stores each component's level number (validate() insists): the
+    // component's own table is its light.
+    const LevelTable& table = spec.components.at(static_cast<size_t>(channel)).levels;
+    std::vector<float> light(table.levels());
+    for (int k = 0; k < table.levels(); ++k) light[k] = static_cast<float>(table[k]);
+    return light;
+  }
+  if (channel != 0) {
+    throw Error(ErrorCode::kInternal, "channel " + std::to_string(channel) + " of monochrome display '" +
+                                          spec.name + "'");
+  }
+  const std::vector<uint32_t> codes = stored_values(spec);
+  std::vector<float> light(codes.size());
+  for (size_t k = 0; k < codes.size(); ++k) light[k] = static_cast<float>(intensity_of_stored(spec, codes[k]));
+  return light;
+}
+
 int nearest_level_of_stored(const DisplaySpec& spec, uint32_t value) {
   if (spec.storage == StorageMode::kLevelNumber) {
     intensity_of_stored(spec, value);  // range check

@@ -58,6 +58,12 @@ std::vector<uint32_t> stored_values(const DisplaySpec& spec);
 // The light a stored code makes (relative to peak) under the storage mode's own transfer,
 // for any code, not only level codes: a LUT index past the table throws kInvalidInput.
 double intensity_of_stored(const DisplaySpec& spec, uint32_t value);
+// The light each level of channel `channel` shows, relative to its peak, index k: level
+// k's stored code read back through the storage mode's transfer, so a grid-voltage level
+// shows a·(V − V_0)^γ at its DAC-rounded voltage and a fixed-point level its rounded
+// fraction, which can differ from I_k; a colour component's lookup-table entry I_k. What
+// the simulated display emits and what every error figure scores.
+std::vector<float> shown_level_light(const DisplaySpec& spec, int channel = 0);
 // The level whose code is nearest in intensity to `value` (for devices fed arbitrary codes).
 int nearest_level_of_stored(const DisplaySpec& spec, uint32_t value);
 

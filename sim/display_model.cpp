@@ -1,6 +1,7 @@
 #include "sim/display_model.h"
 
 #include "driver/encode.h"
+#include "driver/error.h"
 #include "driver/storage.h"
 
 namespace phosphor::sim {
@@ -18,16 +19,24 @@ void DisplayModel::load_framebuffer(const std::vector<uint8_t>& bytes) {
   framebuffer_ = bytes;
 }
 
-Frame<float> DisplayModel::relative_light(Plane plane) const {
-  if (!spec_.is_colour()) return relative_luminance(plane);
-  const LevelFrame levels = decode(spec_, framebuffer_);
-  const int channels = spec_.channels();
-  Frame<float> out(spec_.width, spec_.height, channels);
+Frame<float> shown_light(const DisplaySpec& spec, const LevelFrame& levels) {
+  if (levels.channels() != spec.channels()) {
+    throw Error(ErrorCode::kInternal, "a level frame of " + std::to_string(levels.channels()) +
+                                          " channels for " + spec.name + ", which has " +
+                                          std::to_string(spec.channels()));
+  }
+  std::vector<std::vector<float>> light;  // of each level, looked up once
+  for (int c = 0; c < spec.channels(); ++c) light.push_back(shown_level_light(spec, c));
+  Frame<float> out(levels.width(), levels.height(), levels.channels());
   for (size_t i = 0; i < levels.samples().size(); ++i) {
-    const int c = static_cast<int>(i % channels);
-    out.samples()[i] = static_cast<float>(spec_.components[c].levels[levels.samples()[i]]);
+    out.samples()[i] = light[i % light.size()][levels.samples()[i]];
   }
   return out;
+}
+
+Frame<float> DisplayModel::relative_light(Plane plane) const {
+  if (!spec_.is_colour()) return relative_luminance(plane);
+  return shown_light(spec_, decode(spec_, framebuffer_));
 }
 
 Frame<float> DisplayModel::relative_luminance(Plane plane) const {
@@ -41,16 +50,7 @@ Frame<float> DisplayModel::relative_luminance(Plane plane) const {
     }
     return out;
   }
-  const LevelFrame levels = decode_plane(spec_, framebuffer_, plane);
-  // The light of each level's own code, looked up once per level.
-  const std::vector<uint32_t> codes = stored_values(spec_);
-  std::vector<float> light(codes.size());
-  for (size_t k = 0; k < codes.size(); ++k) {
-    light[k] = static_cast<float>(intensity_of_stored(spec_, codes[k]));
-  }
-  Frame<float> out(spec_.width, spec_.height, 1);
-  for (size_t i = 0; i < levels.samples().size(); ++i) out.samples()[i] = light[levels.samples()[i]];
-  return out;
+  return shown_light(spec_, decode_plane(spec_, framebuffer_, plane));
 }
 
 }  // namespace phosphor::sim

@@ -7,8 +7,16 @@
 #include "driver/display_spec.h"
 #include "driver/frame.h"
 #include "driver/layout.h"
+#include "driver/level_frame.h"
 
 namespace phosphor::sim {
+
+// The light a frame of levels makes on the display, relative to each channel's peak, as
+// DisplayModel emits it: each level's stored code through the storage mode's transfer
+// (shown_level_light), so a grid-voltage display shows its DAC-rounded intensities rather
+// than the ideal I_k; r, g, b from each colour component's own table. The error figures of
+// `quantize`, `demo`, `render` and `report` all score this light.
+Frame<float> shown_light(const DisplaySpec& spec, const LevelFrame& levels);
 
 class DisplayModel {
  public:

@@ -52,6 +52,25 @@ TEST(ReportPareto, LowerIsBetterFigures) {
   EXPECT_FALSE(rows[1].pareto);
 }
 
+// A tone bias is an error's size whatever its sign: the front ranks it by |bias|, so a
+// large negative bias is the worst, not the best.
+TEST(ReportPareto, ToneBiasRanksByMagnitude) {
+  auto biased = [](const std::string& method, double bias, double ms) {
+    Row r = row(method, 30, ms);
+    r.figures[1].value = bias;
+    return r;
+  };
+  std::vector<Row> rows = {biased("fast-far-below", -0.05, 1), biased("near", 0.001, 2),
+                           biased("nearer", -0.0005, 3), biased("slow-above", 0.02, 4),
+                           biased("slow-far-below", -0.04, 5)};
+  mark_pareto(rows, "tone_bias", false);
+  EXPECT_TRUE(rows[0].pareto);   // the fastest
+  EXPECT_TRUE(rows[1].pareto);   // nearer 0 than anything faster
+  EXPECT_TRUE(rows[2].pareto);   // the nearest 0
+  EXPECT_FALSE(rows[3].pareto);  // "near" is faster and nearer 0
+  EXPECT_FALSE(rows[4].pareto);  // a large negative bias ranks worse, not better
+}
+
 ReportResult sample_result() {
   ReportResult r;
   r.source = "test \"chart\", v1";
@@ -328,6 +347,23 @@ TEST(ReportRun, ColourDisplayMeasuresEveryComponent) {
   }
   EXPECT_GT(quantizer_rows, 0u);
   EXPECT_EQ(shading_rows, 4u);  // shadow_map_size; the scene has no distributed light
+  // report.csv: one viewing-condition column per measure, none per component (report.json
+  // keeps each figure's own).
+  const std::string csv = to_csv(r);
+  const std::string header = csv.substr(0, csv.find('\n'));
+  size_t conditions = 0;
+  for (size_t p = header.find("_viewing_condition"); p != std::string::npos; p = header.find("_viewing_condition", p + 1)) {
+    ++conditions;
+  }
+  EXPECT_EQ(conditions, quantizer_metrics().size() + shading_metrics().size()) << header;
+  for (const auto* defs : {&quantizer_metrics(), &shading_metrics()}) {
+    for (const MetricDef& m : *defs) {
+      EXPECT_NE(header.find("," + m.name + "," + m.name + "_viewing_condition,"), std::string::npos) << m.name;
+      for (const char* c : {"_r,", "_g,", "_b,"}) {
+        EXPECT_NE(header.find("," + m.name + c), std::string::npos) << m.name << c << " in " << header;
+      }
+    }
+  }
   const auto j = nlohmann::json::parse(to_json(r));
   EXPECT_EQ(j["rows"][0]["levels"], "32/64/32");
   EXPECT_EQ(j["rows"][0]["component_levels"]["g"], 64);

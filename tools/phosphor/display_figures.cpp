@@ -4,20 +4,6 @@
 
 namespace phosphor::cli {
 
-Frame<float> shown_light(const LevelFrame& levels, const DisplaySpec& display) {
-  if (levels.channels() != display.channels()) {
-    throw Error(ErrorCode::kInternal, "a level frame of " + std::to_string(levels.channels()) +
-                                          " channels for " + display.name + ", which has " +
-                                          std::to_string(display.channels()));
-  }
-  Frame<float> out(levels.width(), levels.height(), levels.channels());
-  for (size_t i = 0; i < levels.samples().size(); ++i) {
-    const LevelTable& table = display.channel_levels(static_cast<int>(i % levels.channels()));
-    out.samples()[i] = static_cast<float>(table[levels.samples()[i]]);
-  }
-  return out;
-}
-
 DisplayFigures::DisplayFigures(const Frame<float>& original, const DisplaySpec& display) : display_(display) {
   if (original.channels() != display.channels()) {
     throw Error(ErrorCode::kInvalidInput, "error figures: a frame of " + std::to_string(original.channels()) +

@@ -10,7 +10,6 @@
 
 #include "driver/display_spec.h"
 #include "driver/frame.h"
-#include "driver/level_frame.h"
 #include "host/metrics/error_metrics.h"
 
 namespace phosphor::cli {
@@ -22,10 +21,6 @@ Frame<T> channel_plane(const Frame<T>& f, int c) {
   for (size_t i = 0; i < plane.samples().size(); ++i) plane.samples()[i] = f.samples()[i * f.channels() + c];
   return plane;
 }
-
-// The light each pixel's levels show, relative to each channel's peak: I_k of the
-// display's level table, or of each colour component's own table.
-Frame<float> shown_light(const LevelFrame& levels, const DisplaySpec& display);
 
 // The original's share of the work (saturating, filtering) is done once here, so that one
 // reference serves every method shown against the same frame.

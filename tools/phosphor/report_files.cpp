@@ -51,17 +51,26 @@ std::string settings_text(const Variant& v) {
   return s;
 }
 
-// Every figure name in first-seen order, with the viewing condition it was computed under.
-std::vector<std::pair<std::string, std::string>> figure_columns(const ReportResult& r) {
-  std::vector<std::pair<std::string, std::string>> cols;
+// Every figure name in first-seen order.
+std::vector<std::string> figure_columns(const ReportResult& r) {
+  std::vector<std::string> cols;
   for (const Row& row : r.rows) {
     for (const auto& f : row.figures) {
-      if (std::none_of(cols.begin(), cols.end(), [&](const auto& c) { return c.first == f.name; })) {
-        cols.emplace_back(f.name, f.viewing_condition);
-      }
+      if (std::find(cols.begin(), cols.end(), f.name) == cols.end()) cols.push_back(f.name);
     }
   }
   return cols;
+}
+
+// Whether `name` is one of the measures (quantizer_metrics(), shading_metrics()) rather than
+// one colour component's share of one (gaussian_psnr_db_r).
+bool is_measure(const std::string& name) {
+  for (const auto* defs : {&quantizer_metrics(), &shading_metrics()}) {
+    for (const MetricDef& m : *defs) {
+      if (m.name == name) return true;
+    }
+  }
+  return false;
 }
 
 const metrics::Figure* find_figure(const Row& row, const std::string& name) {
@@ -97,15 +106,23 @@ std::string to_csv(const ReportResult& r) {
   const auto cols = figure_columns(r);
   std::ostringstream out;
   out << "stage,method,parameters,levels,width,height";
-  for (const auto& [name, cond] : cols) out << "," << name << "," << name << "_viewing_condition";
+  // A viewing condition per measure, not per column: on a colour display the measure's own
+  // column holds the worst component and its condition says so and how each component is
+  // measured alone; its _r, _g, _b columns share that condition (report.json has each
+  // figure's own), so a row does not repeat the text for every component.
+  for (const std::string& name : cols) {
+    out << "," << name;
+    if (is_measure(name)) out << "," << name << "_viewing_condition";
+  }
   out << ",time_median_ms,time_min_ms,time_max_ms,time_mad_ms,runs,mpx_per_s,threads,pareto\n";
   for (const Row& row : r.rows) {
     out << row.variant.stage << "," << csv_field(row.variant.method) << ","
         << csv_field(settings_text(row.variant)) << "," << levels_text(row.levels) << "," << r.width << ","
         << r.height;
-    for (const auto& col : cols) {
-      const metrics::Figure* f = find_figure(row, col.first);
-      out << "," << (f ? number(f->value, 8) : "") << "," << csv_field(f ? f->viewing_condition : "");
+    for (const std::string& name : cols) {
+      const metrics::Figure* f = find_figure(row, name);
+      out << "," << (f ? number(f->value, 8) : "");
+      if (is_measure(name)) out << "," << csv_field(f ? f->viewing_condition : "");
     }
     out << "," << number(row.timing.median_ms) << "," << number(row.timing.min_ms) << ","
         << number(row.timing.max_ms) << "," << number(row.timing.mad_ms) << ","
@@ -127,7 +144,8 @@ std::string to_json(const ReportResult& r) {
   j["cpu"] = r.cpu;
   j["timing"] = "compute only: the method's call, measured with a steady clock, each run on the same input";
   j["primary_figure"] = {{"name", r.primary_figure},
-                         {"better", r.primary_higher_is_better ? "higher" : "lower"}};
+                         {"better", r.primary_higher_is_better ? "higher" : "lower"},
+                         {"ranked_by", r.primary_higher_is_better ? "value" : "magnitude"}};
   j["preparation"] = json::array();
   for (const StageRecord& s : r.preparation) {
     j["preparation"].push_back({{"name", s.name}, {"milliseconds", s.milliseconds}, {"note", s.note}});
@@ -211,8 +229,9 @@ Box svg_panel(std::ostringstream& out, const ReportResult& r, const std::string&
 
   struct Point {
     const Row* row;
-    double t, t_lo, t_hi, v;
+    double t, t_lo, t_hi, v;  // v as plotted
     bool infinite;
+    double value;  // the figure itself (signed)
   };
   std::vector<Point> pts;
   std::vector<std::string> conditions;  // distinct, in row order (shading knobs each name their reference)
@@ -224,8 +243,10 @@ Box svg_panel(std::ostringstream& out, const ReportResult& r, const std::string&
     if (std::find(conditions.begin(), conditions.end(), f->viewing_condition) == conditions.end()) {
       conditions.push_back(f->viewing_condition);
     }
+    // A lower-is-better figure is plotted as it is ranked, by magnitude (mark_pareto).
+    const double v = higher_is_better ? f->value : std::abs(f->value);
     pts.push_back({&row, row.timing.median_ms, std::max(row.timing.min_ms, 1e-6),
-                   std::max(row.timing.max_ms, 1e-6), f->value, std::isinf(f->value)});
+                   std::max(row.timing.max_ms, 1e-6), v, std::isinf(v), f->value});
   }
 
   // Heading, then the figure and its viewing condition(s), wrapped to the panel.
@@ -234,7 +255,8 @@ Box svg_panel(std::ostringstream& out, const ReportResult& r, const std::string&
     s << "<text x=\"" << kLeft << "\" y=\"" << y << "\" font-weight=\"bold\">" << xml_escape(line) << "</text>\n";
     y += 16;
   }
-  std::string condition = figure + " (" + (higher_is_better ? "higher" : "lower") + " is better), viewing condition: ";
+  const std::string plotted = higher_is_better ? figure : "|" + figure + "|";
+  std::string condition = plotted + " (" + (higher_is_better ? "higher" : "lower") + " is better), viewing condition: ";
   if (conditions.empty()) condition += "no point";
   for (size_t i = 0; i < conditions.size() && i < 2; ++i) condition += (i ? "; and " : "") + conditions[i];
   if (conditions.size() > 2) condition += "; and others (report.csv)";
@@ -308,7 +330,7 @@ Box svg_panel(std::ostringstream& out, const ReportResult& r, const std::string&
   s << "<text x=\"" << kLeft + plot_w / 2 << "\" y=\"" << bottom
     << "\" text-anchor=\"middle\">median run time per frame (log scale); bars: fastest to slowest run</text>\n";
   s << "<text transform=\"translate(20," << kTop + plot_h / 2 << ") rotate(-90)\" text-anchor=\"middle\">"
-    << xml_escape(figure) << (r.display.is_colour() ? ", worst colour component" : "")
+    << xml_escape(plotted) << (r.display.is_colour() ? ", worst colour component" : "")
     << (higher_is_better ? " (better ↑)" : " (better ↓)") << "</text>\n";
 
   // Each knob's values joined in order, so a setting reads as a curve.
@@ -356,7 +378,7 @@ Box svg_panel(std::ostringstream& out, const ReportResult& r, const std::string&
       << "\" stroke=\"" << colour_of << "\" stroke-width=\"1\"/>\n";
     s << "<circle cx=\"" << x << "\" cy=\"" << yp << "\" r=\"4.5\" fill=\""
       << (p.row->pareto ? "#d62728" : "white") << "\" stroke=\"" << colour_of << "\" stroke-width=\"1.5\">"
-      << "<title>" << xml_escape(p.row->variant.label()) << ": " << number(p.v, 5) << ", "
+      << "<title>" << xml_escape(p.row->variant.label()) << ": " << number(p.value, 5) << ", "
       << time_label(p.t) << "</title></circle>\n";
     taken.push_back({x - 5, yp - 5, x + 5, yp + 5});
   }
@@ -449,7 +471,7 @@ Box svg_panel(std::ostringstream& out, const ReportResult& r, const std::string&
   legend_text(lx, ly, "front, fastest first", kFontSize, true);
   for (const Point* p : front) {
     ly += 16;
-    legend_text(lx, ly, p->row->variant.label() + ": " + number(p->v, 4) + ", " + time_label(p->t), kSmallFontSize,
+    legend_text(lx, ly, p->row->variant.label() + ": " + number(p->value, 4) + ", " + time_label(p->t), kSmallFontSize,
                 false);
   }
   bottom = std::max(bottom, ly) + 12;

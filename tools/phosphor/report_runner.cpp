@@ -14,6 +14,7 @@
 #include "driver/error.h"
 #include "host/shade/renderer.h"
 #include "io/image_io.h"
+#include "sim/display_model.h"
 #include "tools/phosphor/display_figures.h"
 
 namespace phosphor::cli::report {
@@ -209,7 +210,9 @@ void mark_pareto(std::vector<Row>& rows, const std::string& figure, bool higher_
   auto value = [&](const Row& r, double& v) {
     for (const auto& f : r.figures) {
       if (f.name == figure && !std::isnan(f.value)) {
-        v = higher_is_better ? f.value : -f.value;  // larger is better from here on
+        // Larger is better from here on. A lower-is-better figure is an error's size: a
+        // tone bias of -0.05 is as far off as +0.05, so it ranks by magnitude.
+        v = higher_is_better ? f.value : -std::abs(f.value);
         return true;
       }
     }
@@ -481,7 +484,7 @@ ReportResult run_report(const PipelineInput& in, const ReportOptions& o) {
       }
     }
     finish_row(row, std::move(ms), identical);
-    row.figures = row_figures(figure_reference(n).per_channel(shown_light(first, d)), defs, d);
+    row.figures = row_figures(figure_reference(n).per_channel(sim::shown_light(d, first)), defs, d);
     r.rows.push_back(std::move(row));
   }
   progress.finish();

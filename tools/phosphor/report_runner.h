@@ -54,7 +54,8 @@ struct Variant {
 };
 
 // An error figure of a quantizer row: the definition lives in host/metrics; this names it
-// and says whether a higher value is better (PSNR, SSIM) or worse (bias).
+// and says whether a higher value is better (PSNR, SSIM) or a smaller magnitude is (bias,
+// RMSE: a signed figure is ranked, plotted and compared across components by |value|).
 struct MetricDef {
   std::string name;
   bool higher_is_better = true;
@@ -145,7 +146,8 @@ std::vector<Variant> plan(const ReportOptions& options, std::vector<Skipped>& sk
 
 // Among the rows that carry `figure`, marks those no other such row beats on both time
 // and the figure; rows without it are left as they are (shading and quantizer rows are
-// ranked apart, each by its own figure).
+// ranked apart, each by its own figure). A figure where lower is better (tone_bias,
+// shade_rmse) ranks by its magnitude: the bias nearest 0 is the best.
 void mark_pareto(std::vector<Row>& rows, const std::string& figure, bool higher_is_better);
 
 // Shades or loads the input, then runs and measures every variant.
