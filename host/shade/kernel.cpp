@@ -79,11 +79,7 @@ PHOSPHOR_LANES_INLINE void light_loop(const Prepared& sc, const SurfaceBatch& b,
       M lit = valid & (n_dot_l > 0.0);
       if constexpr (kShadows) {
         const M test = lit & per_sample;
-        if (simd::any(test)) {
-          for (int i = 0; i < b.count; ++i) {
-            if (test[i] && light.polyhedra[s]->shadowed({b.px[i], b.py[i], b.pz[i]}, b.triangle[i])) lit[i] = 0;
-          }
-        }
+        if (simd::any(test)) lit &= ~light.polyhedra[s]->shadowed({b.px, b.py, b.pz}, b.triangle, test);
       }
       if (!simd::any(lit)) continue;
       const V lambert = simd::select(lit, falloff * n_dot_l, simd::splat(0.0));
@@ -106,18 +102,20 @@ PHOSPHOR_LANES_INLINE void light_loop(const Prepared& sc, const SurfaceBatch& b,
     }
     if constexpr (kShadows) {
       if (light.map || light.pattern) {
-        for (int i = 0; i < b.count; ++i) {
-          bool adds = false;  // visibility only where this light adds something (0·V = 0 either way)
-          for (int c = 0; c < kCh; ++c) adds = adds || ld[c][i] != 0.0 || ls[c][i] != 0.0;
-          if (!adds) continue;
-          const glm::dvec3 p{b.px[i], b.py[i], b.pz[i]};
-          double vis = 1.0;
-          if (light.map) vis = light.map->visibility(p, b.face[i]);
-          else if (light.pattern->covers(b.object[i])) vis = light.pattern->visibility(b.object[i], p);
-          for (int c = 0; c < kCh; ++c) {
-            ld[c][i] = ld[c][i] * vis;
-            ls[c][i] = ls[c][i] * vis;
+        M adds{};  // visibility only where this light adds something (0·V = 0 either way)
+        for (int c = 0; c < kCh; ++c) adds |= (ld[c] != 0.0) | (ls[c] != 0.0);
+        for (int i = b.count; i < simd::kLanes; ++i) adds[i] = 0;
+        V vis = simd::splat(1.0);
+        if (light.map) {
+          if (simd::any(adds)) vis = light.map->visibility({b.px, b.py, b.pz}, b.face, adds);
+        } else {
+          for (int i = 0; i < b.count; ++i) {
+            if (adds[i] && light.pattern->covers(b.object[i])) vis[i] = light.pattern->visibility(b.object[i], {b.px[i], b.py[i], b.pz[i]});
           }
+        }
+        for (int c = 0; c < kCh; ++c) {
+          ld[c] = ld[c] * vis;
+          ls[c] = ls[c] * vis;
         }
       }
     }

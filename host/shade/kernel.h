@@ -65,7 +65,7 @@ struct SurfaceBatch {
   simd::V vx, vy, vz;  // unit direction to the eye (specular kernels only)
   simd::V kd[3];       // k_d with its pattern (channel 0 only on the grey path)
   simd::V w_scale;     // reflectivity map (1 without one)
-  glm::dvec3 face[simd::kLanes];  // unit geometric normal (shadow kernels only)
+  simd::V face[3];     // unit geometric normal, facing the eye (shadow kernels only)
   uint32_t triangle[simd::kLanes];
   uint32_t object[simd::kLanes];
 };
@@ -136,7 +136,10 @@ void prepare_lane(const Prepared& sc, uint32_t tri, float fb1, float fb2, Surfac
   }
   for (int c = 0; c < (kColourPath ? 3 : 1); ++c) b.kd[c][lane] = kd[c];
   b.w_scale[lane] = w_scale;
-  if constexpr ((F & kShadows) != 0) b.face[lane] = safe_unit(face, n);
+  if constexpr ((F & kShadows) != 0) {
+    const glm::dvec3 unit_face = safe_unit(face, n);
+    for (int c = 0; c < 3; ++c) b.face[c][lane] = unit_face[c];
+  }
   b.triangle[lane] = tri;
   b.object[lane] = g.triangle_object[tri];
 }

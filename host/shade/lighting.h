@@ -67,6 +67,15 @@ inline Incidence incidence(const LightSample& s, const glm::dvec3& p) {
   return {delta / d, attenuation(d, s.d0), true};
 }
 
+// The cube face a direction (x, y, z) from a point source falls on: 0..5 for +x, −x, +y,
+// −y, +z, −z (the shadow map's faces and the shadow polyhedra's bins).
+inline int cube_face(double x, double y, double z) {
+  const double ax = std::fabs(x), ay = std::fabs(y), az = std::fabs(z);
+  if (ax >= ay && ax >= az) return x >= 0 ? 0 : 1;
+  if (ay >= az) return y >= 0 ? 2 : 3;
+  return z >= 0 ? 4 : 5;
+}
+
 // w(θ) for cos θ = N·L in (0, 1]: a table is interpolated linearly in θ (degrees).
 double specular_w(const SpecularCurve& curve, double cos_theta);
 // The same for kLanes values of cos θ at once (the shading kernel's form).

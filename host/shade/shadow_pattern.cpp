@@ -6,6 +6,10 @@
 #include <numbers>
 
 #include "host/shade/raster.h"
+#include "host/shade/simd_math.h"
+
+// The lane routines pass 32-byte vectors by value; they are always inlined.
+#pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace phosphor::shade {
 
@@ -40,11 +44,26 @@ ShadowPattern::ShadowPattern(const Scene& scene, const Geometry& g,
     tex.assign(static_cast<size_t>(faces) * size * size, 1.0f);
     parallel_for(faces * size, threads, [&](int row) {
       const int face = row / size, j = row % size;
-      for (int i = 0; i < size; ++i) {
-        const glm::dvec3 x = point_at(params_[o], face, (i + 0.5) / size, (j + 0.5) / size);
-        int lit = 0;
-        for (const ShadowPolyhedra* poly : polys) lit += poly->shadowed(x, kNoTriangle, static_cast<uint32_t>(o)) ? 0 : 1;
-        tex[(static_cast<size_t>(face) * size + j) * size + i] = static_cast<float>(lit) / polys.size();
+      // kLanes neighbouring texels at a time (they mostly share the polyhedra's bins).
+      constexpr int kL = simd::kLanes;
+      uint32_t none[kL];
+      std::fill(none, none + kL, kNoTriangle);
+      for (int i0 = 0; i0 < size; i0 += kL) {
+        simd::V x[3] = {};
+        simd::M texels{};
+        for (int i = i0; i < std::min(size, i0 + kL); ++i) {
+          const glm::dvec3 q = point_at(params_[o], face, (i + 0.5) / size, (j + 0.5) / size);
+          for (int c = 0; c < 3; ++c) x[c][i - i0] = q[c];
+          texels[i - i0] = -1;
+        }
+        int lit[kL] = {};
+        for (const ShadowPolyhedra* poly : polys) {
+          const simd::M shadowed = poly->shadowed(x, none, texels, static_cast<uint32_t>(o));
+          for (int k = 0; k < kL; ++k) lit[k] += shadowed[k] ? 0 : 1;
+        }
+        for (int i = i0; i < std::min(size, i0 + kL); ++i) {
+          tex[(static_cast<size_t>(face) * size + j) * size + i] = static_cast<float>(lit[i - i0]) / polys.size();
+        }
       }
     });
   }

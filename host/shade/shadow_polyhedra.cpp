@@ -6,16 +6,12 @@
 
 #include "host/shade/raster.h"
 
+// The lane routines pass 32-byte vectors by value; they are always inlined.
+#pragma GCC diagnostic ignored "-Wpsabi"
+
 namespace phosphor::shade {
 
 namespace {
-
-int cube_face(const glm::dvec3& d) {
-  const glm::dvec3 a = glm::abs(d);
-  if (a.x >= a.y && a.x >= a.z) return d.x >= 0 ? 0 : 1;
-  if (a.y >= a.z) return d.y >= 0 ? 2 : 3;
-  return d.z >= 0 ? 4 : 5;
-}
 
 // (m, s, t): the direction d in face k's coordinates (m along the face axis).
 glm::dvec3 face_coords(int k, const glm::dvec3& d) {
@@ -161,7 +157,7 @@ int ShadowPolyhedra::cell_of(const glm::dvec3& p) const {
     return cell_index(y, grid_) * grid_ + cell_index(x, grid_);
   }
   const glm::dvec3 d = p - light_.position;
-  const int k = cube_face(d);
+  const int k = cube_face(d.x, d.y, d.z);
   const glm::dvec3 f = face_coords(k, d);
   if (!(f.x > 0)) return -1;
   return k * grid_ * grid_ + cell_index(f.z / f.x, grid_) * grid_ + cell_index(f.y / f.x, grid_);
@@ -184,25 +180,13 @@ void ShadowPolyhedra::precompute(Tri& t) const {
   }
 }
 
-bool ShadowPolyhedra::inside(const Tri& t, const glm::dvec3& p) const {
-  // Behind the triangle's plane, seen from the light (the light is on the + side)?
-  if (!(glm::dot(t.n, p) - t.plane_offset < -tolerance_)) return false;
-  // Inside the three side planes through the light and each edge? Inclusive, so rays
-  // through shared edges do not leak.
-  for (int e = 0; e < 3; ++e) {
-    if (glm::dot(t.side[e], p) < t.side_offset[e]) return false;
-  }
-  return true;
-}
-
 bool ShadowPolyhedra::shadowed(const glm::dvec3& p, uint32_t receiver, uint32_t skip_object) const {
-  const int cell = cell_of(p);
-  if (cell < 0) return false;
-  for (uint32_t i = cell_start_[cell]; i < cell_start_[cell + 1]; ++i) {
-    const Tri& t = triangles_[cell_items_[i]];
-    if (t.id != receiver && t.object != skip_object && inside(t, p)) return true;
-  }
-  return false;
+  const simd::V q[3] = {simd::splat(p.x), simd::splat(p.y), simd::splat(p.z)};
+  uint32_t receivers[simd::kLanes];
+  std::fill(receivers, receivers + simd::kLanes, receiver);
+  simd::M first{};
+  first[0] = -1;
+  return shadowed(q, receivers, first, skip_object)[0] != 0;
 }
 
 }  // namespace phosphor::shade

@@ -15,6 +15,11 @@
 
 #include "host/shade/lighting.h"
 #include "host/shade/mesh.h"
+#include "host/shade/simd_math.h"
+
+// The lane routine passes 32-byte vectors; it is always inlined into the kernel's clones.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace phosphor::shade {
 
@@ -25,6 +30,11 @@ class ShadowPolyhedra {
   // own triangle `receiver` (0xffffffff for none) and other than the triangles of object
   // `skip_object` (0xffffffff for none).
   bool shadowed(const glm::dvec3& p, uint32_t receiver, uint32_t skip_object = 0xffffffffu) const;
+  // The same for the lanes in `test` of kLanes points p with receivers receiver[i] (the
+  // others are false). Neighbouring points mostly fall in one cell: then each polyhedron
+  // of it is tested against all lanes at once.
+  simd::M shadowed(const simd::V (&p)[3], const uint32_t (&receiver)[simd::kLanes], simd::M test,
+                   uint32_t skip_object = 0xffffffffu) const;
   size_t polyhedra() const { return triangles_.size(); }
 
  private:
@@ -38,7 +48,6 @@ class ShadowPolyhedra {
     uint32_t object;
   };
   void precompute(Tri& t) const;
-  bool inside(const Tri& t, const glm::dvec3& p) const;
   int cell_of(const glm::dvec3& p) const;
 
   LightSample light_;
@@ -51,4 +60,47 @@ class ShadowPolyhedra {
   std::vector<uint32_t> cell_items_;
 };
 
+// Inline so that it is compiled into the shading kernel's per-instruction-set clones.
+PHOSPHOR_LANES_INLINE simd::M ShadowPolyhedra::shadowed(const simd::V (&p)[3],
+                                                       const uint32_t (&receiver)[simd::kLanes], simd::M test,
+                                                       uint32_t skip_object) const {
+  constexpr int kL = simd::kLanes;
+  simd::M cell{};
+  for (int i = 0; i < kL; ++i) {
+    if (test[i]) cell[i] = cell_of({p[0][i], p[1][i], p[2][i]});
+  }
+  test &= cell >= 0;  // outside every bin: nothing shadows it
+  simd::M own;        // the receivers' ids, to leave each lane's own triangle out
+  for (int i = 0; i < kL; ++i) own[i] = receiver[i];
+  simd::M hit{};
+  // One pass per distinct cell among the lanes (usually one), testing that cell's polyhedra
+  // against all of its lanes at once.
+  while (simd::any(test)) {
+    int first = 0;
+    while (!test[first]) ++first;
+    const int c = static_cast<int>(cell[first]);
+    const simd::M lanes = test & (cell == c);
+    test &= ~lanes;
+    simd::M open = lanes;  // lanes not yet found in shadow
+    for (uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+      const Tri& t = triangles_[cell_items_[k]];
+      if (t.object == skip_object) continue;
+      // inside() per lane: behind the triangle's plane (seen from the light) and inside its
+      // three side planes, inclusive; the same dot products in the same order.
+      simd::M in = open & (own != static_cast<int64_t>(t.id));
+      in &= ((t.n.x * p[0] + t.n.y * p[1]) + t.n.z * p[2]) - t.plane_offset < -tolerance_;
+      if (!simd::any(in)) continue;
+      for (int e = 0; e < 3; ++e) {
+        in &= ~(((t.side[e].x * p[0] + t.side[e].y * p[1]) + t.side[e].z * p[2]) < t.side_offset[e]);
+      }
+      open &= ~in;
+      if (!simd::any(open)) break;
+    }
+    hit |= lanes & ~open;
+  }
+  return hit;
+}
+
 }  // namespace phosphor::shade
+
+#pragma GCC diagnostic pop

@@ -45,6 +45,13 @@ PHOSPHOR_LANES_INLINE V vsqrt(V a) {
   return r;
 }
 
+// Rounded down per lane (exact; one instruction per register where the set has one).
+PHOSPHOR_LANES_INLINE V vfloor(V a) {
+  V r;
+  for (int i = 0; i < kLanes; ++i) r[i] = __builtin_floor(a[i]);
+  return r;
+}
+
 namespace detail {
 inline constexpr double kLn2Hi = 6.93147180369123816490e-01;  // ln 2 with 32 low zero bits: k·kLn2Hi is exact
 inline constexpr double kLn2Lo = 1.90821492927058770002e-10;
