@@ -1,6 +1,7 @@
 #include "bench/shade/bench_scenes.h"
 
 #include "host/shade/scene_json.h"
+#include "host/shade/texture.h"
 
 namespace phosphor::bench {
 
@@ -26,6 +27,99 @@ shade::Scene lit_sphere(int triangles) {
 shade::Scene featureless() {
   shade::Scene s = shade::default_scene();
   for (auto& m : s.materials) m.specular.constant = 0.0;
+  return s;
+}
+
+namespace {
+
+// The S2 layout: a 3×3 grid of spheres on a square plane, the camera above and in front.
+shade::Scene s2_geometry() {
+  shade::Scene s;
+  s.camera.eye = {0.0, 3.4, 7.6};
+  s.camera.target = {0.0, 0.35, 0.0};
+  s.camera.fov_y_degrees = 45;
+  s.camera.near_plane = 0.1;
+  s.camera.far_plane = 40;
+  s.ambient = shade::Rgb{0.05};
+  shade::Material floor;
+  floor.name = "floor";
+  floor.kd = shade::Rgb{0.7};
+  floor.specular.constant = 0.2;
+  floor.exponent = 30;
+  const shade::Rgb tints[3] = {{0.8, 0.35, 0.25}, {0.3, 0.7, 0.35}, {0.3, 0.45, 0.85}};
+  s.materials = {floor};
+  for (int i = 0; i < 3; ++i) {
+    shade::Material m;
+    m.name = "sphere" + std::to_string(i);
+    m.kd = tints[i];
+    m.specular.constant = 0.4;
+    m.exponent = 60;
+    s.materials.push_back(m);
+  }
+  s.planes = {shade::Plane{{0, 0, 0}, {0, 1, 0}, 4.0, 0}};
+  for (int row = 0; row < 3; ++row) {
+    for (int col = 0; col < 3; ++col) {
+      // 10000 requested gives 50 stacks × 100 slices = 9800 triangles, 88.2k for the nine.
+      s.spheres.push_back(shade::Sphere{{1.6 * (col - 1), 0.55, 1.6 * (row - 1)}, 0.55, 1 + (row + col) % 3, 10000});
+    }
+  }
+  s.lights = {shade::point_light({3.0, 6.0, 3.0}, 6.0, 2.0)};
+  s.lights[0].intensity = {6.0, 5.7, 5.2};
+  return s;
+}
+
+}  // namespace
+
+shade::Scene reference_s2_featureless() { return s2_geometry(); }
+
+shade::Scene reference_s2() {
+  shade::Scene s = s2_geometry();
+  // A smooth pattern (value noise, 8 cells per side) rather than a checkerboard: minified
+  // without mipmaps (both renderers filter bilinearly), a texel-sharp edge turns the two
+  // rasterizers' different sub-pixel rounding into several LSB near silhouettes.
+  s.textures = {shade::noise_texture("marble", 512, 8, 5), shade::noise_texture("grain", 512, 32, 11)};
+  shade::Mapping floor_uv;  // planar on the floor: one texture repeat per 2 world units
+  floor_uv.scale = {2.0, 2.0};
+  shade::Mapping sphere_uv;  // spherical, poles on the sides (seen edge-on from the camera)
+  sphere_uv.kind = shade::Mapping::Kind::kSpherical;
+  sphere_uv.axis = {1, 0, 0};
+  sphere_uv.reference = {0, 1, 0};
+  sphere_uv.repeat = {4, 2};
+  for (size_t i = 0; i < s.materials.size(); ++i) {
+    shade::Material& m = s.materials[i];
+    m.specular.kind = shade::SpecularCurve::Kind::kFresnel;  // w(θ) = F(θ), ior 1.5 floor, 2.2 spheres
+    m.specular.ior = i == 0 ? 1.5 : 2.2;
+    m.specular.scale = 1.0;
+    m.pattern.texture = 0;
+    m.bump.texture = 1;
+    m.bump_height = 0.004;
+  }
+  s.materials[0].pattern.mapping = floor_uv;
+  s.materials[0].bump.mapping = floor_uv;
+  for (size_t i = 1; i < s.materials.size(); ++i) {
+    s.materials[i].pattern.mapping = sphere_uv;
+    shade::Mapping bump_uv = sphere_uv;
+    bump_uv.repeat = {2, 1};
+    s.materials[i].bump.mapping = bump_uv;
+  }
+  shade::Material glass;
+  glass.name = "glass";
+  glass.kd = {0.25, 0.35, 0.4};
+  glass.specular.kind = shade::SpecularCurve::Kind::kFresnel;
+  glass.specular.ior = 1.5;
+  glass.exponent = 200;
+  glass.transparent = true;
+  glass.r = 0.35;
+  s.materials.push_back(glass);
+  s.spheres.push_back(shade::Sphere{{0.8, 0.75, 2.9}, 0.75, static_cast<int>(s.materials.size()) - 1, 10000});
+  s.lights[0].shadow = shade::ShadowKind::kMap;
+  s.lights[0].shadow_map_size = 2048;
+  s.lights.push_back(shade::point_light({-4.0, 3.0, 2.0}, 1.0, 2.0));
+  s.lights.back().intensity = {1.5, 1.6, 1.9};
+  s.lights.push_back(shade::point_light({0.0, 2.5, -5.0}, 1.0, 2.0));
+  s.lights.back().intensity = {1.3, 1.1, 0.9};
+  s.lights.push_back(shade::point_light({4.5, 1.5, 5.0}, 1.0, 2.0));
+  s.lights.back().intensity = {1.0, 1.2, 1.0};
   return s;
 }
 

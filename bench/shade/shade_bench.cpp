@@ -37,6 +37,9 @@ void BM_Featureless(benchmark::State& s) { frames(s, featureless(), false, false
 void BM_FeaturelessForcedAllFeatures(benchmark::State& s) { frames(s, featureless(), true, false); }
 void BM_FullFeatures(benchmark::State& s) { frames(s, full_features(), false, false); }
 void BM_FullFeaturesColdIncludingShadowBuild(benchmark::State& s) { frames(s, full_features(), false, true); }
+// The reference's S2 (glbench2 "TBSAF, 4 lights") and its "none, 1 light" pair.
+void BM_ReferenceS2(benchmark::State& s) { frames(s, reference_s2(), false, false); }
+void BM_ReferenceS2Featureless(benchmark::State& s) { frames(s, reference_s2_featureless(), false, false); }
 
 BENCHMARK(BM_LitSphere)
     ->Args({640, 480, 10000, 0})
@@ -46,6 +49,8 @@ BENCHMARK(BM_LitSphere)
 BENCHMARK(BM_Featureless)->Args({640, 480})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FeaturelessForcedAllFeatures)->Args({640, 480})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FullFeatures)->Args({640, 480})->Args({1920, 1080})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ReferenceS2)->Args({640, 480})->Args({1920, 1080})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ReferenceS2Featureless)->Args({640, 480})->Args({1920, 1080})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FullFeaturesColdIncludingShadowBuild)->Args({640, 480})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
 }  // namespace

@@ -2,7 +2,7 @@
 // time per frame summed over all threads (Google Benchmark's CPU column counts only the
 // calling thread). For profiling and for before/after comparisons under load:
 //   shade_stage_times SCENE [width height frames threads forced]
-// SCENE: lit10k | lit100k | featureless | demo | full. threads 0 = all; forced 1 = every stage.
+// SCENE: lit10k | lit100k | featureless | demo | full | s2 | s2none (bench_scenes.h). threads 0 = all; forced 1 = every stage.
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -43,7 +43,7 @@ double median(std::vector<double> v) {
 int main(int argc, char** argv) {
   using namespace phosphor;
   if (argc < 2) {
-    std::fprintf(stderr, "usage: shade_stage_times lit10k|lit100k|featureless|demo|full [width height frames threads forced]\n");
+    std::fprintf(stderr, "usage: shade_stage_times lit10k|lit100k|featureless|demo|full|s2|s2none [width height frames threads forced]\n");
     return 2;
   }
   const std::string name = argv[1];
@@ -60,8 +60,10 @@ int main(int argc, char** argv) {
     else if (name == "featureless") scene = bench::featureless();
     else if (name == "demo") scene = shade::default_scene();
     else if (name == "full") scene = bench::full_features();
+    else if (name == "s2") scene = bench::reference_s2();
+    else if (name == "s2none") scene = bench::reference_s2_featureless();
     else {
-      std::fprintf(stderr, "shade_stage_times: unknown scene '%s' (lit10k, lit100k, featureless, demo, full)\n", name.c_str());
+      std::fprintf(stderr, "shade_stage_times: unknown scene '%s' (lit10k, lit100k, featureless, demo, full, s2, s2none)\n", name.c_str());
       return 2;
     }
     shade::Renderer r(scene);

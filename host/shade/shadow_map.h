@@ -35,6 +35,14 @@ class ShadowMap {
   // one-point call.
   simd::V visibility(const simd::V (&p)[3], const simd::V (&n)[3], simd::M want) const;
 
+  // The maps as built, read by the llvmpipe peer (bench/shade/llvmpipe_peer.cpp) so it tests
+  // against the same texels: faces +x, −x, +y, −y, +z, −z for a point source, one for a
+  // directional one; size()² nearness keys per face, rows from the top (VisibilityBuffer).
+  size_t face_count() const { return faces_.size(); }
+  const glm::dmat4& face_view_projection(size_t k) const { return faces_[k].view_projection; }
+  const std::vector<float>& face_keys(size_t k) const { return faces_[k].depth.depth; }
+  int size() const { return size_; }
+
  private:
   struct Face {
     glm::dmat4 view_projection;
