@@ -3,22 +3,28 @@
 #include "host/shade/scene_json.h"
 #include "host/shade/texture.h"
 
+#include <string>
+#include <utility>
+
 namespace phosphor::bench {
+
+namespace {
+// A material with constant w(θ).
+shade::Material phong(std::string name, shade::Rgb kd, double w, double n) {
+  shade::Material m;
+  m.name = std::move(name);
+  m.kd = kd;
+  m.specular.constant = w;
+  m.exponent = n;
+  return m;
+}
+}  // namespace
 
 shade::Scene lit_sphere(int triangles) {
   shade::Scene s;
-  s.camera.eye = {0, 0, 3.2};
-  s.camera.target = {0, 0, 0};
-  s.camera.fov_y_degrees = 45;
-  s.camera.near_plane = 0.1;
-  s.camera.far_plane = 20;
+  s.camera = {{0, 0, 3.2}, {0, 0, 0}, {0, 1, 0}, 45, 0.1, 20};
   s.ambient = shade::Rgb{0.15};
-  shade::Material m;
-  m.name = "sphere";
-  m.kd = {0.7, 0.3, 0.2};
-  m.specular.constant = 0.5;
-  m.exponent = 40;
-  s.materials = {m};
+  s.materials = {phong("sphere", {0.7, 0.3, 0.2}, 0.5, 40)};
   s.lights = {shade::point_light({2, 2, 4.2}, 3.0, 0.5)};
   s.spheres = {shade::Sphere{{0, 0, 0}, 1.0, 0, triangles}};
   return s;
@@ -35,27 +41,10 @@ namespace {
 // The S2 layout: a 3×3 grid of spheres on a square plane, the camera above and in front.
 shade::Scene s2_geometry() {
   shade::Scene s;
-  s.camera.eye = {0.0, 3.4, 7.6};
-  s.camera.target = {0.0, 0.35, 0.0};
-  s.camera.fov_y_degrees = 45;
-  s.camera.near_plane = 0.1;
-  s.camera.far_plane = 40;
+  s.camera = {{0.0, 3.4, 7.6}, {0.0, 0.35, 0.0}, {0, 1, 0}, 45, 0.1, 40};
   s.ambient = shade::Rgb{0.05};
-  shade::Material floor;
-  floor.name = "floor";
-  floor.kd = shade::Rgb{0.7};
-  floor.specular.constant = 0.2;
-  floor.exponent = 30;
-  const shade::Rgb tints[3] = {{0.8, 0.35, 0.25}, {0.3, 0.7, 0.35}, {0.3, 0.45, 0.85}};
-  s.materials = {floor};
-  for (int i = 0; i < 3; ++i) {
-    shade::Material m;
-    m.name = "sphere" + std::to_string(i);
-    m.kd = tints[i];
-    m.specular.constant = 0.4;
-    m.exponent = 60;
-    s.materials.push_back(m);
-  }
+  s.materials = {phong("floor", shade::Rgb{0.7}, 0.2, 30), phong("sphere0", {0.8, 0.35, 0.25}, 0.4, 60),
+                 phong("sphere1", {0.3, 0.7, 0.35}, 0.4, 60), phong("sphere2", {0.3, 0.45, 0.85}, 0.4, 60)};
   s.planes = {shade::Plane{{0, 0, 0}, {0, 1, 0}, 4.0, 0}};
   for (int row = 0; row < 3; ++row) {
     for (int col = 0; col < 3; ++col) {

@@ -313,18 +313,23 @@ void main() {
 }
 )";
 
+// Stops with GL's info log when a shader did not compile or a program did not link.
+template <typename GetIv, typename GetLog>
+void require(GLuint id, GLenum status, GetIv get_iv, GetLog get_log, const char* what) {
+  GLint ok = 0;
+  get_iv(id, status, &ok);
+  if (ok) return;
+  char log[4096];
+  get_log(id, sizeof log, nullptr, log);
+  die(std::string(what) + ": " + log);
+}
+
 GLuint compile(GLenum type, const std::string& src) {
   GLuint s = glCreateShader(type);
   const char* p = src.c_str();
   glShaderSource(s, 1, &p, nullptr);
   glCompileShader(s);
-  GLint ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[4096];
-    glGetShaderInfoLog(s, sizeof log, nullptr, log);
-    die(std::string("shader: ") + log);
-  }
+  require(s, GL_COMPILE_STATUS, glGetShaderiv, glGetShaderInfoLog, "shader");
   return s;
 }
 
@@ -357,13 +362,7 @@ GLuint link(const std::string& vertex, const std::string& fragment) {
   glAttachShader(program, compile(GL_VERTEX_SHADER, vertex));
   glAttachShader(program, compile(GL_FRAGMENT_SHADER, fragment));
   glLinkProgram(program);
-  GLint ok = 0;
-  glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[4096];
-    glGetProgramInfoLog(program, sizeof log, nullptr, log);
-    die(std::string("link: ") + log);
-  }
+  require(program, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog, "link");
   return program;
 }
 
