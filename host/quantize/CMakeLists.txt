@@ -19,3 +19,7 @@ phosphor_target_defaults(phosphor_quantize)
 if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
   target_compile_options(phosphor_quantize PRIVATE -O3)
 endif()
+# DBS's c_pe updates are built for AVX-512, AVX2 and SSE2 (target_clones); GCC contracts
+# a * b + c into an FMA by default in C++ even in ISO mode, and only the AVX clones have
+# FMA, so the halftone would depend on the CPU. Off, every clone rounds the same.
+set_source_files_properties(dbs.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -18,7 +18,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 // c_pe's rows are updated in blocks of this many floats (one AVX2 register; two SSE2):
-// c_pp's rows are zero-padded to a multiple of it, so the update has no scalar tail.
+// c_pp's rows are zero-padded to a multiple of it, so the update has no scalar tail, and
+// by one more block on each side, so an update may start a block early or end one late.
 constexpr int kBlock = 8;
 
 // dst[y·dst_pitch + x] += a · src[y·src_pitch + x] for y < rows, x < blocks·kBlock. Built
@@ -73,7 +74,8 @@ class Search {
     side_ = 2 * R_ + 1;
     blocks_ = (side_ + kBlock - 1) / kBlock;
     kw_ = blocks_ * kBlock;
-    cpp_.assign(static_cast<size_t>(kw_) * side_, 0.0f);  // rows zero-padded to kw_
+    cpp_pitch_ = kBlock + kw_ + kBlock;
+    cpp_.assign(static_cast<size_t>(cpp_pitch_) * side_, 0.0f);
     for (int dy = -R_; dy <= R_; ++dy) {
       for (int dx = -R_; dx <= R_; ++dx) {
         double acc = 0;
@@ -82,7 +84,7 @@ class Search {
             acc += static_cast<double>(p.at(x, y)) * p.at(x + dx, y + dy);
           }
         }
-        cpp_[static_cast<size_t>(dy + R_) * kw_ + dx + R_] = static_cast<float>(acc);
+        cpp_[static_cast<size_t>(dy + R_) * cpp_pitch_ + kBlock + dx + R_] = static_cast<float>(acc);
       }
     }
     // c_pe over the image plus an R-pixel margin (and the row padding on the right): the
@@ -128,9 +130,10 @@ class Search {
 
   // One pass over every pixel in raster order; returns the number of accepted changes.
   size_t pass() {
+    const FrameView frame{*this};
     size_t changes = 0;
     for (int y = 0; y < h_; ++y) {
-      for (int x = 0; x < w_; ++x) changes += improve(x, y) < 0.0f;
+      for (int x = 0; x < w_; ++x) changes += improve(frame, x, y) < 0.0f;
     }
     return changes;
   }
@@ -140,6 +143,12 @@ class Search {
   // re-descend over the tile and a margin, and keep the result only if the exact change
   // of E (the sum of the moves' own changes) is negative; otherwise undo it. Returns the
   // number of tiles kept.
+  //
+  // A trial runs on a copy of what it can read or change — the levels and c_pe of the
+  // window and the pixel ring around it (swaps reach one pixel out) — so each move costs an
+  // update of that copy alone, and a rejected trial (most of them) costs nothing to undo.
+  // A kept trial replays its moves onto the frame's c_pe in the same order, so c_pe ends
+  // as if the moves had been made there, to the bit.
   size_t perturb_round(const DbsPerturbation& p, int round) {
     const int tile = p.tile;
     const uint64_t seed = mix64(static_cast<uint64_t>(round) + 1);
@@ -152,7 +161,8 @@ class Search {
         if (x1 <= x0 || y1 <= y0) continue;
         const int wx0 = std::max(0, x0 - p.margin), wy0 = std::max(0, y0 - p.margin);
         const int wx1 = std::min(w_, x1 + p.margin), wy1 = std::min(h_, y1 + p.margin);
-        save(wx0 - 1, wy0 - 1, wx1 + 1, wy1 + 1);
+        begin_trial(wx0 - 1, wy0 - 1, wx1 + 1, wy1 + 1);
+        const TrialView trial{*this};
         double change = 0;
         for (int i = 0; i < p.kicks; ++i) {
           const uint64_t r = mix64(seed ^ (static_cast<uint64_t>(ty + tile) << 40) ^
@@ -165,7 +175,7 @@ class Search {
           bool moved = false;
           for (int y = wy0; y < wy1; ++y) {
             for (int x = wx0; x < wx1; ++x) {
-              const float g = improve(x, y);
+              const float g = improve(trial, x, y);
               change += g;
               moved |= g < 0.0f;
             }
@@ -173,9 +183,8 @@ class Search {
           if (!moved) break;
         }
         if (change < 0.0) {
+          commit_trial();
           ++kept;
-        } else {
-          restore();
         }
       }
     }
@@ -183,13 +192,37 @@ class Search {
   }
 
  private:
+  // Where improve() reads and changes levels and c_pe: the frame itself (the stages'
+  // passes) or a perturbation's trial copy. Both give a pixel's level and c_pe by its
+  // frame coordinates, and each neighbour's as an offset from them.
+  struct FrameView {
+    Search& s;
+    uint8_t* level(int x, int y) const { return &s.out_.at(x, y); }
+    float* cpe(int x, int y) const { return &s.cpe_[static_cast<size_t>(y + s.R_) * s.pw_ + x + s.R_]; }
+    const int* level_offsets() const { return s.level_offset_; }
+    const int* cpe_offsets() const { return s.cpe_offset_; }
+    void add(int x, int y, float a) const { s.add_change(x, y, a); }
+  };
+  struct TrialView {
+    Search& s;
+    size_t index(int x, int y) const { return static_cast<size_t>(y - s.ty0_) * s.tpitch_ + (x - s.tx0_); }
+    uint8_t* level(int x, int y) const { return &s.trial_levels_[index(x, y)]; }
+    float* cpe(int x, int y) const { return &s.trial_cpe_[index(x, y)]; }
+    const int* level_offsets() const { return s.trial_offset_; }
+    const int* cpe_offsets() const { return s.trial_offset_; }
+    void add(int x, int y, float a) const { s.add_trial_change(x, y, a); }
+  };
+
   // The best strictly improving move at (x, y) — a toggle to an adjacent level or a swap
   // with one of the 8 neighbours — applied; returns its ΔE, 0 if none. A swap where both
   // have the same level has a = 0 and ΔE = 0, so it never wins and needs no test.
-  float improve(int x, int y) {
-    const int k = out_.at(x, y);
+  template <class View>
+  float improve(const View& v, int x, int y) {
+    uint8_t* const o = v.level(x, y);
+    const float* const c = v.cpe(x, y);
+    const int k = *o;
     const float im = intensity_[k];
-    const float cm = cpe_at(x, y);
+    const float cm = *c;
     float best = -1e-9f;  // only a strict improvement counts
     int best_kind = -1;   // 0..7: swap with neighbour; 8: toggle down; 9: toggle up
     float best_a = 0.0f;
@@ -204,87 +237,103 @@ class Search {
       if (d < best) best = d, best_kind = 9, best_a = a;
     }
     if (x > 0 && y > 0 && x + 1 < w_ && y + 1 < h_) {
-      const uint8_t* o = &out_.at(x, y);
-      const float* c = &cpe_[static_cast<size_t>(y + R_) * pw_ + x + R_];
+      const int* lo = v.level_offsets();
+      const int* co = v.cpe_offsets();
       for (int n = 0; n < 8; ++n) {
-        const float a = intensity_[o[level_offset_[n]]] - im;  // pixel m gains a, neighbour loses it
-        const float d = a * (2.0f * (cm - c[cpe_offset_[n]]) + a * swap_self_[n]);
+        const float a = intensity_[o[lo[n]]] - im;  // pixel m gains a, neighbour loses it
+        const float d = a * (2.0f * (cm - c[co[n]]) + a * swap_self_[n]);
         if (d < best) best = d, best_kind = n, best_a = a;
       }
     } else {
       for (int n = 0; n < 8; ++n) {
         const int nx = x + kNeighbours[n][0], ny = y + kNeighbours[n][1];
         if (nx < 0 || ny < 0 || nx >= w_ || ny >= h_) continue;
-        const float a = intensity_[out_.at(nx, ny)] - im;
-        const float d = a * (2.0f * (cm - cpe_at(nx, ny)) + a * swap_self_[n]);
+        const float a = intensity_[*v.level(nx, ny)] - im;
+        const float d = a * (2.0f * (cm - *v.cpe(nx, ny)) + a * swap_self_[n]);
         if (d < best) best = d, best_kind = n, best_a = a;
       }
     }
     if (best_kind < 0) return 0.0f;
     if (best_kind >= 8) {
-      out_.at(x, y) = static_cast<uint8_t>(best_kind == 8 ? k - 1 : k + 1);
-      add_change(x, y, best_a);
+      *o = static_cast<uint8_t>(best_kind == 8 ? k - 1 : k + 1);
+      v.add(x, y, best_a);
     } else {
       const int nx = x + kNeighbours[best_kind][0], ny = y + kNeighbours[best_kind][1];
-      out_.at(x, y) = out_.at(nx, ny);
-      out_.at(nx, ny) = static_cast<uint8_t>(k);
-      add_change(x, y, best_a);
-      add_change(nx, ny, -best_a);
+      uint8_t* const neighbour = v.level(nx, ny);
+      *o = *neighbour;
+      *neighbour = static_cast<uint8_t>(k);
+      v.add(x, y, best_a);
+      v.add(nx, ny, -best_a);
     }
     return best;
   }
 
-  // Toggles (x, y) one level up (or down at the top, and the reverse); returns ΔE.
+  // In the trial: toggles (x, y) one level up (or down at the top, and the reverse);
+  // returns ΔE.
   double kick(int x, int y, bool up) {
-    const int k = out_.at(x, y), top = map_.levels() - 1;
+    const TrialView trial{*this};
+    uint8_t* const level = trial.level(x, y);
+    const int k = *level, top = map_.levels() - 1;
     const int nk = (up && k < top) || k == 0 ? k + 1 : k - 1;
     const float a = map_.intensity(nk) - map_.intensity(k);
-    const double d = 2.0 * a * cpe_at(x, y) + static_cast<double>(a) * a * c0_;
-    out_.at(x, y) = static_cast<uint8_t>(nk);
-    add_change(x, y, a);
+    const double d = 2.0 * a * *trial.cpe(x, y) + static_cast<double>(a) * a * c0_;
+    *level = static_cast<uint8_t>(nk);
+    add_trial_change(x, y, a);
     return d;
   }
 
-  // Keeps what a perturbation of the pixels in [x0, x1) × [y0, y1) (clipped) can change:
-  // those levels, and c_pe within R of them.
-  void save(int x0, int y0, int x1, int y1) {
-    sx0_ = std::max(0, x0), sy0_ = std::max(0, y0), sx1_ = std::min(w_, x1), sy1_ = std::min(h_, y1);
-    const int cw = sx1_ - sx0_ + 2 * R_;
-    saved_levels_.clear();
-    saved_cpe_.clear();
-    for (int y = sy0_; y < sy1_; ++y) {
-      saved_levels_.insert(saved_levels_.end(), out_.row(y) + sx0_, out_.row(y) + sx1_);
+  // Copies the levels and c_pe of the pixels [x0, x1) × [y0, y1) (clipped to the frame)
+  // into the trial.
+  void begin_trial(int x0, int y0, int x1, int y1) {
+    tx0_ = std::max(0, x0), ty0_ = std::max(0, y0), tx1_ = std::min(w_, x1), ty1_ = std::min(h_, y1);
+    tpitch_ = (tx1_ - tx0_ + kBlock - 1) / kBlock * kBlock;
+    trial_levels_.resize(static_cast<size_t>(tpitch_) * (ty1_ - ty0_));
+    trial_cpe_.resize(trial_levels_.size());
+    for (int y = ty0_; y < ty1_; ++y) {
+      const size_t row = static_cast<size_t>(y - ty0_) * tpitch_;
+      std::copy_n(out_.row(y) + tx0_, tx1_ - tx0_, &trial_levels_[row]);
+      std::copy_n(&cpe_[static_cast<size_t>(y + R_) * pw_ + tx0_ + R_], tx1_ - tx0_, &trial_cpe_[row]);
     }
-    for (int y = sy0_; y < sy1_ + 2 * R_; ++y) {
-      const float* row = &cpe_[static_cast<size_t>(y) * pw_ + sx0_];
-      saved_cpe_.insert(saved_cpe_.end(), row, row + cw);
-    }
+    for (int n = 0; n < 8; ++n) trial_offset_[n] = kNeighbours[n][1] * tpitch_ + kNeighbours[n][0];
+    moves_.clear();
   }
-  void restore() {
-    const int lw = sx1_ - sx0_, cw = lw + 2 * R_;
-    for (int y = sy0_; y < sy1_; ++y) {
-      std::copy_n(&saved_levels_[static_cast<size_t>(y - sy0_) * lw], lw, out_.row(y) + sx0_);
+  // Over the trial's rows within c_pp's reach and its blocks that overlap it: the same
+  // products and sums, element by element, as add_change() makes on the frame's c_pe
+  // (elements beyond the reach add a · 0).
+  void add_trial_change(int x, int y, float a) {
+    const int v0 = std::max(ty0_, y - R_), v1 = std::min(ty1_, y + R_ + 1);
+    const int b0 = (std::max(tx0_, x - R_) - tx0_) / kBlock;
+    const int b1 = (std::min(tx1_, x + R_ + 1) - tx0_ + kBlock - 1) / kBlock;
+    const int column = tx0_ + b0 * kBlock - x + R_;  // c_pp's, at least −(kBlock − 1)
+    add_scaled_rows(&trial_cpe_[static_cast<size_t>(v0 - ty0_) * tpitch_ + b0 * kBlock], tpitch_,
+                    &cpp_[static_cast<size_t>(v0 - y + R_) * cpp_pitch_ + kBlock + column], cpp_pitch_, v1 - v0,
+                    b1 - b0, a);
+    moves_.push_back({x, y, a});
+  }
+  void commit_trial() {
+    for (int y = ty0_; y < ty1_; ++y) {
+      std::copy_n(&trial_levels_[static_cast<size_t>(y - ty0_) * tpitch_], tx1_ - tx0_, out_.row(y) + tx0_);
     }
-    for (int y = sy0_; y < sy1_ + 2 * R_; ++y) {
-      std::copy_n(&saved_cpe_[static_cast<size_t>(y - sy0_) * cw], cw, &cpe_[static_cast<size_t>(y) * pw_ + sx0_]);
-    }
+    for (const Move& m : moves_) add_change(m.x, m.y, m.a);
   }
 
   float error_at(int x, int y) const {
     return map_.intensity(out_.at(x, y)) - target_[static_cast<size_t>(y) * w_ + x];
   }
   float cpe_at(int x, int y) const { return cpe_[static_cast<size_t>(y + R_) * pw_ + x + R_]; }
-  float cpp_at(int dx, int dy) const { return cpp_[static_cast<size_t>(dy + R_) * kw_ + dx + R_]; }
+  float cpp_at(int dx, int dy) const { return cpp_[static_cast<size_t>(dy + R_) * cpp_pitch_ + kBlock + dx + R_]; }
   void add_change(int x, int y, float a) {
-    add_scaled_rows(&cpe_[static_cast<size_t>(y) * pw_ + x], pw_, cpp_.data(), kw_, side_, blocks_, a);
+    add_scaled_rows(&cpe_[static_cast<size_t>(y) * pw_ + x], pw_, &cpp_[kBlock], cpp_pitch_, side_, blocks_, a);
   }
 
   const std::vector<float>& target_;
   LevelFrame& out_;
   const LevelMap& map_;
   const int w_, h_;
-  std::vector<float> cpp_, cpe_;  // c_pp rows kw_ wide (zero-padded), c_pe rows pw_ wide
-  int R_ = 0, side_ = 0, blocks_ = 0, kw_ = 0, pw_ = 0;
+  // c_pp: rows cpp_pitch_ wide, one zero block, kw_ values (side_ and zeros), one zero
+  // block; c_pe: rows pw_ wide.
+  std::vector<float> cpp_, cpe_;
+  int R_ = 0, side_ = 0, blocks_ = 0, kw_ = 0, cpp_pitch_ = 0, pw_ = 0;
   float c0_ = 0;
   // Per neighbour n of kNeighbours: 2·(c_pp(0) − c_pp(n)), the swap's own term, and its
   // offset in the levels and in c_pe.
@@ -292,10 +341,18 @@ class Search {
   int level_offset_[8] = {}, cpe_offset_[8] = {};
   std::vector<float> intensity_;  // the levels' intensities, by level
   int top_ = 0;                   // the highest level
-  // What restore() puts back: levels of [sx0_, sx1_) × [sy0_, sy1_), c_pe R beyond them.
-  int sx0_ = 0, sy0_ = 0, sx1_ = 0, sy1_ = 0;
-  std::vector<uint8_t> saved_levels_;
-  std::vector<float> saved_cpe_;
+  // The trial: levels and c_pe of [tx0_, tx1_) × [ty0_, ty1_), rows tpitch_ wide (whole
+  // blocks, the columns past tx1_ unused); each
+  // neighbour's offset in them; the moves made, in order, as (pixel, intensity change).
+  int tx0_ = 0, ty0_ = 0, tx1_ = 0, ty1_ = 0, tpitch_ = 0;
+  std::vector<uint8_t> trial_levels_;
+  std::vector<float> trial_cpe_;
+  int trial_offset_[8] = {};
+  struct Move {
+    int x, y;
+    float a;
+  };
+  std::vector<Move> moves_;
 };
 
 }  // namespace

@@ -2,12 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "driver/error.h"
 #include "host/metrics/error_metrics.h"
+#include "host/metrics/vision_filter.h"
 #include "host/quantize/blue_noise.h"
 #include "host/quantize/error_diffusion.h"
 #include "host/quantize/ordered.h"
@@ -24,6 +27,32 @@ Frame<float> smooth_image(int w, int h) {
     }
   }
   return f;
+}
+
+// E / N as DBS defines it, computed directly: Σ (p * (y − x))² over every pixel the
+// filtered error reaches (the error is zero outside the frame), p the sampled Näsänen PSF,
+// x the input saturated to the levels' range.
+double search_error(const Frame<float>& original, const LevelFrame& levels, const LevelTable& t,
+                    const metrics::ViewingCondition& viewing) {
+  const metrics::Psf p = metrics::nasanen_psf(viewing);
+  const int w = original.width(), h = original.height(), r = p.radius;
+  const std::vector<double>& intensity = t.intensities();
+  double sum = 0;
+  for (int y = -r; y < h + r; ++y) {
+    for (int x = -r; x < w + r; ++x) {
+      double filtered = 0;
+      for (int dy = -r; dy <= r; ++dy) {
+        for (int dx = -r; dx <= r; ++dx) {
+          const int u = x + dx, v = y + dy;
+          if (u < 0 || v < 0 || u >= w || v >= h) continue;
+          const double target = std::clamp<double>(original.at(u, v), intensity.front(), intensity.back());
+          filtered += p.at(dx, dy) * (static_cast<double>(static_cast<float>(intensity[levels.at(u, v)])) - target);
+        }
+      }
+      sum += filtered * filtered;
+    }
+  }
+  return sum / (static_cast<double>(w) * h);
 }
 
 double hvs(const Frame<float>& original, const LevelFrame& levels, const LevelTable& t) {
@@ -106,6 +135,28 @@ TEST(Dbs, PerturbationRoundsLowerTheErrorBelowTheConvergedSearchDeterministicall
     }
     EXPECT_GT(hvs(image, perturbed, t), hvs(image, plain, t)) << "levels " << t.levels();
     EXPECT_EQ(direct_binary_search(image, t, o), perturbed) << "levels " << t.levels();
+  }
+}
+
+// A trial runs on a copy of the pixels it can reach and, when kept, is written back with
+// its moves replayed onto the frame's c_pe: the error the search tracks through the rounds
+// is the error of the halftone it returns, on frames that are and are not a whole number
+// of tiles and with tiles wider than a block of the update.
+TEST(Dbs, TheErrorTrackedThroughThePerturbationRoundsIsTheErrorOfTheResult) {
+  for (const auto& [w, h] : {std::pair{56, 48}, std::pair{45, 37}}) {
+    const Frame<float> image = smooth_image(w, h);
+    for (const LevelTable& t : {LevelTable::linear(2), LevelTable::from_table({0.0, 0.1, 0.4, 1.0})}) {
+      for (int tile : {4, 9}) {
+        DbsOptions o;
+        o.perturbation.rounds = 3;
+        o.perturbation.tile = tile;
+        DbsStats stats;
+        const LevelFrame out = direct_binary_search(image, t, o, &stats);
+        const double exact = search_error(image, out, t, o.viewing);
+        EXPECT_NEAR(stats.error.back(), exact, 1e-4 * exact)
+            << w << "x" << h << ", levels " << t.levels() << ", tile " << tile;
+      }
+    }
   }
 }
 
