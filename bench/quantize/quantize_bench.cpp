@@ -18,7 +18,7 @@ const Frame<float>& frame_of(int size) {
   return size == 512 ? small : large;
 }
 
-void run_method(benchmark::State& state, const Method* m, int size, int levels, int threads) {
+void run_method(benchmark::State& state, const Method* m, int size, int levels, int threads, int dbs_rounds) {
   const Frame<float>& full = frame_of(size);
   // Expanding cells read one scene pixel per n×n device pixels: give them the scene
   // that fills the same device area.
@@ -26,6 +26,7 @@ void run_method(benchmark::State& state, const Method* m, int size, int levels, 
   const LevelTable table = bench_levels(levels);
   Options o;
   o.threads = threads;
+  o.dbs_rounds = dbs_rounds;
   for (auto _ : state) {
     LevelFrame out = m->run(input, table, o);
     benchmark::DoNotOptimize(out.samples().data());
@@ -58,7 +59,15 @@ int register_all() {
       if (m.family == "dbs" && size > 512) continue;
       for (int levels : {2, 4}) {
         const std::string name = "quantize/" + m.name + "/" + std::to_string(size) + "/L" + std::to_string(levels);
-        benchmark::RegisterBenchmark(name.c_str(), run_method, &m, size, levels, 1)->Unit(benchmark::kMillisecond);
+        benchmark::RegisterBenchmark(name.c_str(), run_method, &m, size, levels, 1, Options{}.dbs_rounds)
+            ->Unit(benchmark::kMillisecond);
+        // DBS at other round counts than the default: the cost of a round.
+        if (m.family != "dbs") continue;
+        for (int rounds : {0, 1, 3}) {
+          benchmark::RegisterBenchmark((name + "/rounds:" + std::to_string(rounds)).c_str(), run_method, &m, size,
+                                       levels, 1, rounds)
+              ->Unit(benchmark::kMillisecond);
+        }
       }
     }
   }
@@ -70,7 +79,7 @@ int register_all() {
       for (int levels : {2, 4}) {
         const std::string name =
             "quantize/" + m.name + "/" + std::to_string(size) + "/L" + std::to_string(levels) + "/threads:2";
-        benchmark::RegisterBenchmark(name.c_str(), run_method, &m, size, levels, 2)
+        benchmark::RegisterBenchmark(name.c_str(), run_method, &m, size, levels, 2, Options{}.dbs_rounds)
             ->Unit(benchmark::kMillisecond)
             ->MeasureProcessCPUTime()
             ->UseRealTime();

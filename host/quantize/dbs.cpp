@@ -361,13 +361,14 @@ LevelFrame direct_binary_search(const Frame<float>& linear, const LevelTable& le
                                 DbsStats* stats) {
   const auto start = Clock::now();
   const DbsPerturbation& p = o.perturbation;
-  if (p.rounds < 0 || p.tile < 1 || p.tile > 4096 || p.kicks < 0 || p.kicks > p.tile * p.tile || p.descents < 0 ||
-      p.margin < 0 || p.margin > 64) {
+  if (p.rounds < 0 || p.rounds > kMaxDbsRounds || p.tile < 1 || p.tile > 4096 || p.kicks < 0 ||
+      p.kicks > p.tile * p.tile || p.descents < 0 || p.margin < 0 || p.margin > 64) {
     throw Error(ErrorCode::kInvalidInput,
                 "DBS perturbation: rounds " + std::to_string(p.rounds) + ", tile " + std::to_string(p.tile) +
                     ", kicks " + std::to_string(p.kicks) + ", descents " + std::to_string(p.descents) + ", margin " +
                     std::to_string(p.margin) +
-                    " is outside rounds >= 0, tile in [1, 4096], kicks in [0, tile^2], descents >= 0, margin in [0, 64]");
+                    " is outside rounds in [0, " + std::to_string(kMaxDbsRounds) +
+                    "], tile in [1, 4096], kicks in [0, tile^2], descents >= 0, margin in [0, 64]");
   }
   const int w = linear.width(), h = linear.height();
   LevelFrame out = o.start == DbsStart::kBlueNoise ? ordered_dither(linear, levels, gaussian_blue_noise_64())

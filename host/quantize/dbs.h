@@ -35,8 +35,12 @@ enum class DbsStart {
   kFloydSteinberg,  // FS raster: a lower starting error, but FS's own textures
 };
 
+// Rounds cost about a quarter of the search each and gain less each time; the bound keeps
+// a mistyped count from running for hours on a large frame.
+inline constexpr int kMaxDbsRounds = 64;
+
 struct DbsPerturbation {
-  int rounds = 1;    // rounds over the image after the final stage converged (0: none)
+  int rounds = 2;    // rounds over the image after the final stage converged (0: none)
   int tile = 4;      // tiles of tile × tile pixels, the grid shifted each round
   int kicks = 1;     // pixels toggled per tile
   int descents = 3;  // at most this many search passes over the tile and its margin

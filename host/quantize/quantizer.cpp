@@ -149,11 +149,12 @@ std::vector<Method> make_methods() {
   all.push_back(std::move(zhoufang));
   Method dbs{"dbs",
              "direct binary search, Nasanen HVS at S = 3000, toggle + swap, from the blue-noise screen, "
-             "then a round of perturb-and-re-descend (quality reference; dbs_passes / time budget)",
+             "then rounds of perturb-and-re-descend (quality reference; dbs_passes, dbs_rounds, time budget)",
              [](const Frame<float>& f, const LevelTable& l, const Options& o) {
                DbsOptions d;
                d.max_passes = o.dbs_passes;
                d.budget_ms = o.dbs_budget_ms;
+               d.perturbation.rounds = o.dbs_rounds;
                return direct_binary_search(f, l, d);
              },
              "dbs"};

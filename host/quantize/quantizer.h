@@ -11,6 +11,7 @@
 #include "driver/frame.h"
 #include "driver/level_frame.h"
 #include "driver/level_table.h"
+#include "host/quantize/dbs.h"
 
 namespace phosphor::quantize {
 
@@ -19,6 +20,7 @@ struct Options {
   int threads = 1;    // methods marked `threaded` give identical output for any count
   int dbs_passes = 8;           // DBS: at most this many passes per stage (warm-up, final)
   double dbs_budget_ms = 0.0;   // DBS: stop after the pass that crosses this time (0: none)
+  int dbs_rounds = DbsPerturbation{}.rounds;  // DBS: perturb-and-re-descend rounds after the final stage
 };
 
 using MethodFn = std::function<LevelFrame(const Frame<float>&, const LevelTable&, const Options&)>;

@@ -134,5 +134,32 @@ TEST_F(QuantizePipeline, SizeFlagQuantizesAtTheImagesOwnSizeAndReportsEveryFigur
   }
 }
 
+// --dbs-rounds reaches the search: more rounds, a lower error; it is in the help, and a
+// count outside [0, kMaxDbsRounds] or not a number is refused, naming the flag.
+TEST_F(QuantizePipeline, DbsRoundsFlagSetsThePerturbationRoundsAndRejectsBadCounts) {
+  auto hvs_psnr = [&](const std::string& rounds) {
+    const std::string out = (dir_ / ("r" + rounds)).string();
+    const testing::CommandResult r = testing::run_phosphor("quantize " + image_ +
+                                                           " --method dbs --size 40x24 --dbs-rounds " + rounds +
+                                                           " --out " + out);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    const nlohmann::json j = nlohmann::json::parse(std::ifstream(out + "/report.json"));
+    return j["errors"][0]["value"].get<double>();
+  };
+  EXPECT_GT(hvs_psnr("4"), hvs_psnr("0"));
+
+  const testing::CommandResult help = testing::run_phosphor("quantize --help");
+  ASSERT_EQ(help.exit_code, 0) << help.output;
+  EXPECT_NE(help.output.find("--dbs-rounds"), std::string::npos) << help.output;
+
+  for (const std::string& bad : {std::string("-1"), std::to_string(quantize::kMaxDbsRounds + 1), std::string("two")}) {
+    const testing::CommandResult e = testing::run_phosphor("quantize " + image_ + " --method dbs --dbs-rounds " + bad +
+                                                           " --out " + (dir_ / "bad").string());
+    EXPECT_NE(e.exit_code, 0) << bad;
+    EXPECT_NE(e.output.find("--dbs-rounds"), std::string::npos) << bad << ": " << e.output;
+    EXPECT_FALSE(fs::exists(dir_ / "bad")) << bad;
+  }
+}
+
 }  // namespace
 }  // namespace phosphor::cli

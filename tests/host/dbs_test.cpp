@@ -217,9 +217,10 @@ TEST(BlueNoise, VoidAndClusterIsAPermutationWithNoLowFrequencyClumps) {
 
 TEST(Dbs, PerturbationSettingsOutsideTheirRangesAreRejected) {
   const Frame<float> image = smooth_image(8, 8);
-  for (int which = 0; which < 5; ++which) {
+  for (int which = 0; which < 6; ++which) {
     DbsOptions o;
     if (which == 0) o.perturbation.rounds = -1;
+    if (which == 5) o.perturbation.rounds = kMaxDbsRounds + 1;
     if (which == 1) o.perturbation.tile = 0;
     if (which == 2) o.perturbation.kicks = o.perturbation.tile * o.perturbation.tile + 1;
     if (which == 3) o.perturbation.descents = -1;

@@ -40,6 +40,11 @@ void add_common_flags(CLI::App* cmd, CommonFlags& f) {
   cmd->add_option("--threads", f.threads, "threads for methods that use them (output is the same for any count)")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
+  cmd->add_option("--dbs-rounds", f.dbs_rounds,
+                  "--method dbs: rounds of perturb-and-re-descend after the search converges; each lowers the "
+                  "error and costs about a quarter of the search (docs/quantize.md)")
+      ->check(CLI::Range(0, quantize::kMaxDbsRounds))
+      ->capture_default_str();
   cmd->add_option("--scale", f.scale, "screen.png pixels per device pixel")
       ->check(CLI::Range(1, 16))
       ->capture_default_str();
@@ -58,6 +63,7 @@ PipelineOptions pipeline_options(const CommonFlags& f) {
   o.method = f.method;
   o.quantize.seed = f.seed;
   o.quantize.threads = f.threads;
+  o.quantize.dbs_rounds = f.dbs_rounds;
   o.out_dir = f.out;
   o.screen.scale = f.scale;
   o.screen.gap = f.gap;

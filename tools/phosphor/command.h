@@ -28,6 +28,7 @@ struct CommonFlags {
   std::string out = "out";
   uint64_t seed = 1;
   int threads = 1;
+  int dbs_rounds = quantize::Options{}.dbs_rounds;
   int scale = 1;
   int gap = 0;
   std::string theme;
