@@ -28,6 +28,56 @@ PHOSPHOR_LANES_INLINE void fill_unused_lanes(SurfaceBatch& b) {
   }
 }
 
+// The lanes' texture lookups (prepare_lane() stored their coordinates): k_d times the
+// pattern, w(θ)'s reflectivity factor, and the bump map's perturbed normals.
+PHOSPHOR_LANES_INLINE void apply_textures(uint32_t features, SurfaceBatch& b) {
+  const PreparedMaterial& m = *b.material;
+  auto coordinates = [&](V (&uv)[2]) -> V (&)[2] {
+    for (int i = b.count; i < simd::kLanes; ++i) uv[0][i] = uv[0][0], uv[1][i] = uv[1][0];
+    return uv;
+  };
+  if ((features & kTextures) != 0 && m.pattern) {
+    const V(&uv)[2] = coordinates(b.pattern_uv);
+    V s[3];
+    if ((features & kColour) == 0) {
+      sample(*m.pattern, uv[0], uv[1], 0, 1, s);
+      b.kd[0] = b.kd[0] * s[0];
+    } else {
+      if (m.pattern->channels == 1) {
+        sample(*m.pattern, uv[0], uv[1], 0, 1, s);
+        s[1] = s[2] = s[0];
+      } else {
+        sample(*m.pattern, uv[0], uv[1], 0, 3, s);
+      }
+      for (int c = 0; c < 3; ++c) b.kd[c] = b.kd[c] * s[c];
+    }
+  }
+  if ((features & kTextures) != 0 && m.reflectivity) {
+    const V(&uv)[2] = coordinates(b.reflectivity_uv);
+    sample(*m.reflectivity, uv[0], uv[1], 0, 1, &b.w_scale);
+  }
+  if ((features & kBump) != 0 && m.bump) {
+    const V(&uv)[2] = coordinates(b.bump_uv);
+    V g[2];
+    gradient(*m.bump, uv[0], uv[1], g);
+    for (int i = 0; i < b.count; ++i) {
+      UvFrame frame;
+      frame.pu = b.bump_pu[i];
+      frame.pv = b.bump_pv[i];
+      const glm::dvec3 n = bump_normal({b.nx[i], b.ny[i], b.nz[i]}, frame, glm::dvec2{g[0][i], g[1][i]} * m.bump_height);
+      b.nx[i] = n.x;
+      b.ny[i] = n.y;
+      b.nz[i] = n.z;
+      if ((features & kSpecular) != 0) {
+        const glm::dvec3 v = safe_unit({b.vx[i], b.vy[i], b.vz[i]}, n);  // v held the direction to the eye
+        b.vx[i] = v.x;
+        b.vy[i] = v.y;
+        b.vz[i] = v.z;
+      }
+    }
+  }
+}
+
 template <bool kColourPath, bool kSpecular, bool kShadows>
 PHOSPHOR_LANES_INLINE void light_loop(const Prepared& sc, const SurfaceBatch& b, V* out) {
   constexpr int kCh = kColourPath ? 3 : 1;
@@ -127,7 +177,8 @@ PHOSPHOR_LANES_INLINE void light_loop(const Prepared& sc, const SurfaceBatch& b,
   for (int c = 0; c < kCh; ++c) out[c] = b.kd[c] * (sc.ambient[c] + diffuse[c]) + specular[c];
 }
 
-PHOSPHOR_KERNEL_CLONES void shade_lanes(const Prepared& sc, int variant, SurfaceBatch& b, V* out) {
+PHOSPHOR_KERNEL_CLONES void shade_lanes(const Prepared& sc, uint32_t features, int variant, SurfaceBatch& b, V* out) {
+  apply_textures(features, b);
   fill_unused_lanes(b);
   switch (variant) {
     case 0: return light_loop<false, false, false>(sc, b, out);
@@ -145,7 +196,7 @@ PHOSPHOR_KERNEL_CLONES void shade_lanes(const Prepared& sc, int variant, Surface
 
 void shade_batch(const Prepared& sc, uint32_t features, SurfaceBatch& b, V out[3]) {
   const int variant = ((features & kColour) ? 1 : 0) | ((features & kSpecular) ? 2 : 0) | ((features & kShadows) ? 4 : 0);
-  shade_lanes(sc, variant, b, out);
+  shade_lanes(sc, features, variant, b, out);
 }
 
 }  // namespace phosphor::shade

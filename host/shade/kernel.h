@@ -66,6 +66,12 @@ struct SurfaceBatch {
   simd::V kd[3];       // k_d with its pattern (channel 0 only on the grey path)
   simd::V w_scale;     // reflectivity map (1 without one)
   simd::V face[3];     // unit geometric normal, facing the eye (shadow kernels only)
+  // Texture coordinates of the material's pattern, reflectivity and bump maps, and the bump
+  // map's surface derivatives: prepare_lane() maps each point, shade_batch() samples them
+  // in lanes, then bumps the normals (with a bump map, v holds the unnormalised direction
+  // to the eye until then: its fallback is the bumped normal).
+  simd::V pattern_uv[2], reflectivity_uv[2], bump_uv[2];
+  glm::dvec3 bump_pu[simd::kLanes], bump_pv[simd::kLanes];
   uint32_t triangle[simd::kLanes];
   uint32_t object[simd::kLanes];
 };
@@ -82,10 +88,10 @@ inline uint32_t material_of(const Prepared& sc, uint32_t tri) {
 }
 
 // Lane `lane` of `b` (whose material is triangle tri's) for the visible point of tri at
-// barycentrics (b1, b2), with the stages of F compiled in; `normal_out` gets the shading normal.
+// barycentrics (b1, b2), with the stages of F compiled in; shade_batch() completes the
+// textured terms.
 template <uint32_t F>
-void prepare_lane(const Prepared& sc, uint32_t tri, float fb1, float fb2, SurfaceBatch& b, int lane,
-                  glm::dvec3* normal_out = nullptr) {
+void prepare_lane(const Prepared& sc, uint32_t tri, float fb1, float fb2, SurfaceBatch& b, int lane) {
   constexpr bool kColourPath = (F & kColour) != 0;
   const Geometry& g = *sc.geometry;
   const uint32_t* idx = &g.indices[3 * static_cast<size_t>(tri)];
@@ -105,23 +111,29 @@ void prepare_lane(const Prepared& sc, uint32_t tri, float fb1, float fb2, Surfac
     n = -n;
   }
   const PreparedMaterial& m = *b.material;
-  Rgb kd = m.kd;
-  double w_scale = 1.0;
   if constexpr ((F & kTextures) != 0) {
     if (m.pattern) {
       const glm::dvec2 uv = map_uv(m.pattern_map, p);
-      if constexpr (kColourPath) kd = kd * sample_rgb(*m.pattern, uv);
-      else kd.r = kd.r * sample(*m.pattern, uv, 0);
+      b.pattern_uv[0][lane] = uv.x;
+      b.pattern_uv[1][lane] = uv.y;
     }
-    if (m.reflectivity) w_scale = sample(*m.reflectivity, map_uv(m.reflectivity_map, p), 0);
+    if (m.reflectivity) {
+      const glm::dvec2 uv = map_uv(m.reflectivity_map, p);
+      b.reflectivity_uv[0][lane] = uv.x;
+      b.reflectivity_uv[1][lane] = uv.y;
+    }
   }
+  bool bumped = false;
   if constexpr ((F & kBump) != 0) {
     if (m.bump) {
       const UvFrame frame = map_uv_frame(m.bump_map, p);
-      n = bump_normal(n, frame, gradient(*m.bump, frame.uv) * m.bump_height);
+      b.bump_uv[0][lane] = frame.uv.x;
+      b.bump_uv[1][lane] = frame.uv.y;
+      b.bump_pu[lane] = frame.pu;
+      b.bump_pv[lane] = frame.pv;
+      bumped = true;
     }
   }
-  if (normal_out) *normal_out = n;
   b.px[lane] = p.x;
   b.py[lane] = p.y;
   b.pz[lane] = p.z;
@@ -129,13 +141,13 @@ void prepare_lane(const Prepared& sc, uint32_t tri, float fb1, float fb2, Surfac
   b.ny[lane] = n.y;
   b.nz[lane] = n.z;
   if constexpr ((F & kSpecular) != 0) {
-    const glm::dvec3 v = safe_unit(to_eye, n);
+    const glm::dvec3 v = bumped ? to_eye : safe_unit(to_eye, n);
     b.vx[lane] = v.x;
     b.vy[lane] = v.y;
     b.vz[lane] = v.z;
   }
-  for (int c = 0; c < (kColourPath ? 3 : 1); ++c) b.kd[c][lane] = kd[c];
-  b.w_scale[lane] = w_scale;
+  for (int c = 0; c < (kColourPath ? 3 : 1); ++c) b.kd[c][lane] = m.kd[c];
+  b.w_scale[lane] = 1.0;
   if constexpr ((F & kShadows) != 0) {
     const glm::dvec3 unit_face = safe_unit(face, n);
     for (int c = 0; c < 3; ++c) b.face[c][lane] = unit_face[c];
@@ -145,8 +157,9 @@ void prepare_lane(const Prepared& sc, uint32_t tri, float fb1, float fb2, Surfac
 }
 
 // The model's intensity I at every lane of b: out[c][i] for channel c (c = 0 only unless
-// F has kColour). Lanes past b.count are filled from lane 0 first (so they compute
-// harmless values).
+// F has kColour), after sampling b's textures (pattern, reflectivity, bump: b's normals
+// are the bumped ones afterwards). Lanes past b.count are filled from lane 0 first (so
+// they compute harmless values).
 void shade_batch(const Prepared& sc, uint32_t features, SurfaceBatch& b, simd::V out[3]);
 
 // Gathers visible points per material into batches of kLanes and shades every full batch
@@ -161,7 +174,7 @@ class BatchShader {
   void add(uint32_t tri, float b1, float b2, size_t tag) {
     Pending& p = pending_[material_of(sc_, tri)];
     const int lane = p.batch.count++;
-    prepare_lane<F>(sc_, tri, b1, b2, p.batch, lane, &p.normal[lane]);
+    prepare_lane<F>(sc_, tri, b1, b2, p.batch, lane);
     p.tag[lane] = tag;
     if (p.batch.count == simd::kLanes) flush(p);
   }
@@ -175,12 +188,12 @@ class BatchShader {
   struct Pending {
     SurfaceBatch batch;
     size_t tag[simd::kLanes];
-    glm::dvec3 normal[simd::kLanes];
   };
   void flush(Pending& p) {
     simd::V out[3];
     shade_batch(sc_, F, p.batch, out);
-    for (int i = 0; i < p.batch.count; ++i) emit_(p.tag[i], out, i, p.normal[i]);
+    const SurfaceBatch& b = p.batch;
+    for (int i = 0; i < b.count; ++i) emit_(p.tag[i], out, i, glm::dvec3{b.nx[i], b.ny[i], b.nz[i]});
     p.batch.count = 0;
   }
   const Prepared& sc_;

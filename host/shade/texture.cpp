@@ -10,16 +10,10 @@ namespace phosphor::shade {
 namespace {
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
-double wrap01(double x) {
-  const double f = x - std::floor(x);
-  return f < 1.0 ? f : 0.0;  // floor rounding can give exactly 1
-}
 int wrap(int i, int n) {
   const int r = i % n;
   return r < 0 ? r + n : r;
 }
-// wrap() without a division for the one index outside [0, n) a lookup can give (−1).
-int wrap_once(int i, int n) { return i >= 0 && i < n ? i : (i == -1 ? n - 1 : wrap(i, n)); }
 double lerp(double a, double b, double f) { return a + f * (b - a); }
 }  // namespace
 
@@ -93,31 +87,6 @@ UvFrame map_uv_frame(const MappingBasis& m, const glm::dvec3& p) {
     }
   }
   return f;
-}
-
-double sample(const Texture& t, glm::dvec2 uv, int c) {
-  const double x = wrap01(uv.x) * t.width - 0.5;
-  const double y = wrap01(uv.y) * t.height - 0.5;
-  const double fx0 = std::floor(x), fy0 = std::floor(y);
-  const double fx = x - fx0, fy = y - fy0;
-  // x lies in [−½, width − ½), so the left texel is −1 (wraps to the last) to width − 1.
-  const int x0 = wrap_once(static_cast<int>(fx0), t.width), x1 = x0 + 1 < t.width ? x0 + 1 : 0;
-  const int y0 = wrap_once(static_cast<int>(fy0), t.height), y1 = y0 + 1 < t.height ? y0 + 1 : 0;
-  auto at = [&](int xx, int yy) {
-    return static_cast<double>(t.texels[(static_cast<size_t>(yy) * t.width + xx) * t.channels + c]);
-  };
-  return lerp(lerp(at(x0, y0), at(x1, y0), fx), lerp(at(x0, y1), at(x1, y1), fx), fy);
-}
-
-Rgb sample_rgb(const Texture& t, glm::dvec2 uv) {
-  if (t.channels == 1) return Rgb{sample(t, uv, 0)};
-  return {sample(t, uv, 0), sample(t, uv, 1), sample(t, uv, 2)};
-}
-
-glm::dvec2 gradient(const Texture& t, glm::dvec2 uv) {
-  const double du = 1.0 / t.width, dv = 1.0 / t.height;
-  return {(sample(t, {uv.x + du, uv.y}, 0) - sample(t, {uv.x - du, uv.y}, 0)) / (2 * du),
-          (sample(t, {uv.x, uv.y + dv}, 0) - sample(t, {uv.x, uv.y - dv}, 0)) / (2 * dv)};
 }
 
 glm::dvec3 bump_normal(const glm::dvec3& n, const UvFrame& f, glm::dvec2 g) {
