@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Shading benchmarks: Google Benchmark medians of phosphor's renderer, then phosphor and
-# Mesa llvmpipe on the same scenes in one process (quality gate, then interleaved timing).
+# Mesa llvmpipe on the same scenes in one process (quality gate, then interleaved timing),
+# from the lit sphere (S1) to the reference's full ch.14 frame S2 (docs/scene-format.md).
 #   bash bench/shade/run.sh [build-dir]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
