@@ -11,21 +11,6 @@
 
 namespace phosphor::shade {
 
-namespace {
-
-// (m, s, t): the direction d in face k's coordinates (m along the face axis).
-glm::dvec3 face_coords(int k, const glm::dvec3& d) {
-  const int ax = k / 2;
-  const double sign = (k % 2 == 0) ? 1.0 : -1.0;
-  return {sign * d[ax], d[(ax + 1) % 3], d[(ax + 2) % 3]};
-}
-
-int cell_index(double x, int g) {
-  return std::clamp(static_cast<int>(std::floor((x + 1.0) * 0.5 * g)), 0, g - 1);
-}
-
-}  // namespace
-
 ShadowPolyhedra::ShadowPolyhedra(const Geometry& g, const std::vector<uint32_t>& occluders,
                                  const LightSample& light)
     : light_(light) {
@@ -149,18 +134,6 @@ ShadowPolyhedra::ShadowPolyhedra(const Geometry& g, const std::vector<uint32_t>&
         for (int x = r.x0; x <= r.x1; ++x) cell_items_[fill[static_cast<size_t>(r.face) * g2 + y * grid_ + x]++] = ti;
     });
   }
-}
-
-int ShadowPolyhedra::cell_of(const glm::dvec3& p) const {
-  if (light_.directional) {
-    const double x = (glm::dot(p, a_) - lo_.x) / span_.x * 2 - 1, y = (glm::dot(p, b_) - lo_.y) / span_.y * 2 - 1;
-    return cell_index(y, grid_) * grid_ + cell_index(x, grid_);
-  }
-  const glm::dvec3 d = p - light_.position;
-  const int k = cube_face(d.x, d.y, d.z);
-  const glm::dvec3 f = face_coords(k, d);
-  if (!(f.x > 0)) return -1;
-  return k * grid_ * grid_ + cell_index(f.z / f.x, grid_) * grid_ + cell_index(f.y / f.x, grid_);
 }
 
 void ShadowPolyhedra::precompute(Tri& t) const {

@@ -9,7 +9,10 @@
 // binning is conservative and the test stays exact.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <vector>
 
@@ -49,6 +52,17 @@ class ShadowPolyhedra {
   };
   void precompute(Tri& t) const;
   int cell_of(const glm::dvec3& p) const;
+  // (m, s, t): the direction d in cube face k's coordinates (m along the face axis).
+  static glm::dvec3 face_coords(int k, const glm::dvec3& d) {
+    const int ax = k / 2;
+    const double sign = (k % 2 == 0) ? 1.0 : -1.0;
+    return {sign * d[ax], d[(ax + 1) % 3], d[(ax + 2) % 3]};
+  }
+  // The cell of g along an axis that holds x ∈ [−1, 1] (clamped; NaN gives 0).
+  static int cell_index(double x, int g) {
+    const double c = std::floor((x + 1.0) * 0.5 * g);
+    return c >= g - 1 ? g - 1 : (c > 0 ? static_cast<int>(c) : 0);
+  }
 
   LightSample light_;
   double tolerance_ = 0;  // plane-distance tolerance: keeps a surface from shadowing itself
@@ -60,7 +74,19 @@ class ShadowPolyhedra {
   std::vector<uint32_t> cell_items_;
 };
 
-// Inline so that it is compiled into the shading kernel's per-instruction-set clones.
+// Inline so that they are compiled into the shading kernel's per-instruction-set clones.
+inline int ShadowPolyhedra::cell_of(const glm::dvec3& p) const {
+  if (light_.directional) {
+    const double x = (glm::dot(p, a_) - lo_.x) / span_.x * 2 - 1, y = (glm::dot(p, b_) - lo_.y) / span_.y * 2 - 1;
+    return cell_index(y, grid_) * grid_ + cell_index(x, grid_);
+  }
+  const glm::dvec3 d = p - light_.position;
+  const int k = cube_face(d.x, d.y, d.z);
+  const glm::dvec3 f = face_coords(k, d);
+  if (!(f.x > 0)) return -1;
+  return k * grid_ * grid_ + cell_index(f.z / f.x, grid_) * grid_ + cell_index(f.y / f.x, grid_);
+}
+
 PHOSPHOR_LANES_INLINE simd::M ShadowPolyhedra::shadowed(const simd::V (&p)[3],
                                                        const uint32_t (&receiver)[simd::kLanes], simd::M test,
                                                        uint32_t skip_object) const {

@@ -33,9 +33,15 @@ PHOSPHOR_LANES_INLINE V select(M m, V a, V b) { return m ? a : b; }
 PHOSPHOR_LANES_INLINE V vmin(V a, V b) { return a < b ? a : b; }
 PHOSPHOR_LANES_INLINE V vmax(V a, V b) { return a > b ? a : b; }
 PHOSPHOR_LANES_INLINE bool any(M m) {
-  int64_t r = 0;
-  for (int i = 0; i < kLanes; ++i) r |= m[i];
-  return r != 0;
+  // Halves first: one vector OR, then two scalars (not four lane extractions).
+  typedef int64_t Half __attribute__((vector_size(kLaneBytes / 2)));
+  Half lo, hi;
+  __builtin_memcpy(&lo, &m, sizeof lo);
+  __builtin_memcpy(&hi, reinterpret_cast<const char*>(&m) + sizeof lo, sizeof hi);
+  const Half r = lo | hi;
+  int64_t out = 0;
+  for (int i = 0; i < kLanes / 2; ++i) out |= r[i];
+  return out != 0;
 }
 // Correctly rounded per lane (the TU is built with -fno-math-errno, so this is one
 // square-root instruction per register).
