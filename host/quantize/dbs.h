@@ -15,7 +15,8 @@
 //
 // Iterated local search: the final stage's minimum is then perturbed tile by tile — a
 // few pixels of a tile toggled, the search re-run over the tile and a margin — and a
-// tile's result is kept only where the exact change of E is negative, else undone. This
+// tile's result is kept only where the exact change of E is negative, else discarded (the
+// trial runs on a copy of the tile's neighbourhood, so discarding costs nothing). This
 // escapes minima that no single toggle or swap leaves (docs/quantize.md has the gain
 // per round). The kicked pixels come from a counter-based hash, so the output is
 // deterministic.
@@ -35,8 +36,8 @@ enum class DbsStart {
   kFloydSteinberg,  // FS raster: a lower starting error, but FS's own textures
 };
 
-// Rounds cost about a quarter of the search each and gain less each time; the bound keeps
-// a mistyped count from running for hours on a large frame.
+// A round costs about a third of the search before it and gains less than the one before;
+// the bound keeps a mistyped count from running for hours on a large frame.
 inline constexpr int kMaxDbsRounds = 64;
 
 struct DbsPerturbation {

@@ -42,7 +42,7 @@ void add_common_flags(CLI::App* cmd, CommonFlags& f) {
       ->capture_default_str();
   cmd->add_option("--dbs-rounds", f.dbs_rounds,
                   "--method dbs: rounds of perturb-and-re-descend after the search converges; each lowers the "
-                  "error and costs about a quarter of the search (docs/quantize.md)")
+                  "error and costs about a third of the search without rounds (docs/quantize.md)")
       ->check(CLI::Range(0, quantize::kMaxDbsRounds))
       ->capture_default_str();
   cmd->add_option("--scale", f.scale, "screen.png pixels per device pixel")
