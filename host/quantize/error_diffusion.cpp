@@ -16,7 +16,11 @@ constexpr int32_t kOne = 1 << 16;  // intensity 1.0 in 16.16 fixed point
 constexpr int kWeightShift = 10;   // weights in 1/1024
 constexpr int kPad = 2;            // error buffers reach two pixels past either edge
 constexpr int kMaxTaps = 12;
-constexpr int kChunk = 64;         // wavefront granularity, pixels
+// Wavefront granularity: a thread publishes its progress, and waits for the row above,
+// once per chunk. With 64 pixels two threads were slower than one, even on an idle
+// machine; a quarter of the row, at most 1024 pixels, keeps the threads far enough
+// apart to gain (figures in docs/quantize.md, "Threads").
+int wavefront_chunk(int w) { return std::clamp(w / 4, 64, 1024); }
 
 struct Kernel {
   int count;
@@ -229,6 +233,7 @@ struct Image {
   int ring;       // rows of buffers in the ring
   const int32_t* zeros;
   Wavefront* wave;
+  int chunk;  // wavefront_chunk(w)
 
   // Row y's outgoing errors: d = 0 for the row below, 1 for two rows below.
   int32_t* slot(int y, int d) const {
@@ -272,7 +277,7 @@ inline __attribute__((always_inline)) void diffuse_pixel(int32_t u, int x, const
 // alone waits on its own carry from pixel to pixel. Row r takes pixel p at tick
 // t = p + r·kLag; by then the row above has finished p + reach, the last pixel that
 // sends error to p. With kThreaded the first row also follows row y0-1 on another thread
-// through the wavefront counters, at kChunk granularity. The arithmetic per pixel is the
+// through the wavefront counters, a chunk at a time. The arithmetic per pixel is the
 // same whatever kRows, kThreaded or the thread count, so the output is too.
 template <const Kernel& K, class Decide, int kRows, int kDir, bool kThreaded>
 void diffuse_rows(const Image& im, const Decide& d, int y0, int32_t* pre) {
@@ -343,9 +348,9 @@ void diffuse_rows(const Image& im, const Decide& d, int y0, int32_t* pre) {
   const int last = y0 + kRows - 1;
   auto sync = [&](int t) {
     if constexpr (kThreaded) {
-      if (t % kChunk == 0) {
+      if (t % im.chunk == 0) {
         im.wave->publish(last, std::clamp(t - (kRows - 1) * kLag, 0, w));
-        if (y0 > 0) im.wave->wait(y0 - 1, std::min(w, t + kChunk + kReach));
+        if (y0 > 0) im.wave->wait(y0 - 1, std::min(w, t + im.chunk + kReach));
       }
     }
   };
@@ -359,7 +364,7 @@ void diffuse_rows(const Image& im, const Decide& d, int y0, int32_t* pre) {
   }
   while (t < plain_end) {
     sync(t);
-    const int stop = kThreaded ? std::min(plain_end, (t / kChunk + 1) * kChunk) : plain_end;
+    const int stop = kThreaded ? std::min(plain_end, (t / im.chunk + 1) * im.chunk) : plain_end;
     for (; t < stop; ++t) {
 #pragma GCC unroll 4
       for (int r = 0; r < kRows; ++r) pixel(lanes[r], r, t - r * kLag);
@@ -391,7 +396,7 @@ LevelFrame diffuse(const Frame<float>& linear, const FixedLevels& L, const Decid
   const std::vector<int32_t> zeros(stride, 0);
   const float lo = static_cast<float>(L.lo) / kOne, hi = static_cast<float>(L.hi) / kOne;
   Wavefront wave(threads > 1 ? h : 0);
-  const Image im{linear, out, w, h, lo, hi, buffers.data(), stride, ring, zeros.data(), &wave};
+  const Image im{linear, out, w, h, lo, hi, buffers.data(), stride, ring, zeros.data(), &wave, wavefront_chunk(w)};
   std::vector<int32_t> pre(static_cast<size_t>(kRowsPerPass) * w);
   if (scan == Scan::kSerpentine) {
     for (int y = 0; y < h; ++y) {

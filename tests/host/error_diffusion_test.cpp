@@ -160,8 +160,9 @@ TEST(ErrorDiffusion, FastPathsEqualThePlainReferenceArithmetic) {
                                gamma_levels(7, 2.2),        LevelTable::logarithmic(16, 0.01),
                                LevelTable::linear(256),     gamma_levels(256, 2.2)};
   // Widths below, at and across the lag between interleaved rows and the wavefront's
-  // 64-pixel chunk; odd heights leave a row outside the two-row passes.
-  const int sizes[][2] = {{1, 5}, {2, 3}, {3, 4}, {7, 9}, {150, 11}};
+  // chunk (64 pixels up to 256 wide, a quarter row beyond: 1101 → 275, not a power of
+  // two); odd heights leave a row outside the two-row passes.
+  const int sizes[][2] = {{1, 5}, {2, 3}, {3, 4}, {7, 9}, {150, 11}, {1101, 7}};
   uint32_t seed = 1;
   for (DiffusionKernel k : kAllKernels) {
     for (const LevelTable& t : tables) {
