@@ -159,6 +159,14 @@ TEST_F(QuantizePipeline, DbsRoundsFlagSetsThePerturbationRoundsAndRejectsBadCoun
     EXPECT_NE(e.output.find("--dbs-rounds"), std::string::npos) << bad << ": " << e.output;
     EXPECT_FALSE(fs::exists(dir_ / "bad")) << bad;
   }
+
+  // Any other method has no rounds: the flag is refused, not ignored, and nothing is written.
+  const testing::CommandResult other = testing::run_phosphor("quantize " + image_ + " --method fs --dbs-rounds 3 --out " +
+                                                             (dir_ / "other").string());
+  EXPECT_NE(other.exit_code, 0) << other.output;
+  EXPECT_NE(other.output.find("--dbs-rounds 3"), std::string::npos) << other.output;
+  EXPECT_NE(other.output.find("'fs'"), std::string::npos) << other.output;
+  EXPECT_FALSE(fs::exists(dir_ / "other"));
 }
 
 }  // namespace

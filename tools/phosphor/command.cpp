@@ -44,6 +44,7 @@ void add_common_flags(CLI::App* cmd, CommonFlags& f) {
                   "--method dbs: rounds of perturb-and-re-descend after the search converges; each lowers the "
                   "error and costs about a third of the search without rounds (docs/quantize.md)")
       ->check(CLI::Range(0, quantize::kMaxDbsRounds))
+      ->each([&f](const std::string&) { f.dbs_rounds_given = true; })
       ->capture_default_str();
   cmd->add_option("--scale", f.scale, "screen.png pixels per device pixel")
       ->check(CLI::Range(1, 16))
@@ -58,6 +59,12 @@ void add_common_flags(CLI::App* cmd, CommonFlags& f) {
 }
 
 PipelineOptions pipeline_options(const CommonFlags& f) {
+  // Another method would ignore the rounds: say so rather than run something else than asked.
+  if (f.dbs_rounds_given && f.method != "dbs") {
+    throw Error(ErrorCode::kInvalidInput, "--dbs-rounds " + std::to_string(f.dbs_rounds) + ": only --method dbs has " +
+                                              "perturbation rounds, and the method is '" + f.method +
+                                              "'; drop --dbs-rounds or use --method dbs");
+  }
   PipelineOptions o;
   o.display = resolve_display(f.display);
   o.method = f.method;

@@ -29,6 +29,7 @@ struct CommonFlags {
   uint64_t seed = 1;
   int threads = 1;
   int dbs_rounds = quantize::Options{}.dbs_rounds;
+  bool dbs_rounds_given = false;  // --dbs-rounds on the command line: only --method dbs may take it
   int scale = 1;
   int gap = 0;
   std::string theme;
