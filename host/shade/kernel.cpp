@@ -20,25 +20,81 @@ using simd::V;
 #define PHOSPHOR_KERNEL_CLONES
 #endif
 
-PHOSPHOR_LANES_INLINE void fill_unused_lanes(SurfaceBatch& b) {
+// v / |v| per lane where |v|² is in (1e-300, 1e300), else the fallback (safe_unit() in lanes).
+PHOSPHOR_LANES_INLINE void unit_or(V v[3], const V fallback[3]) {
+  const V l2 = simd::dot(v, v);
+  const M ok = (l2 > 1e-300) & (l2 < 1e300);
+  const V inv = 1.0 / simd::vsqrt(l2);
+  for (int c = 0; c < 3; ++c) v[c] = simd::select(ok, v[c] * inv, fallback[c]);
+}
+
+// Every lane's surface point from its triangle and barycentrics: position, unit normal
+// (interpolated; the face's where the vertex normals cancel), both turned to face the eye,
+// the direction to the eye, k_d and w(θ)'s scale before textures. Lanes past b.count
+// repeat lane 0.
+PHOSPHOR_LANES_INLINE void surface_points(const Prepared& sc, uint32_t features, SurfaceBatch& b) {
+  const Geometry& g = *sc.geometry;
   for (int i = b.count; i < simd::kLanes; ++i) {
-    for (V* v : {&b.px, &b.py, &b.pz, &b.nx, &b.ny, &b.nz, &b.vx, &b.vy, &b.vz, &b.kd[0], &b.kd[1], &b.kd[2], &b.w_scale}) {
-      (*v)[i] = (*v)[0];
+    b.triangle[i] = b.triangle[0];
+    b.b1[i] = b.b1[0];
+    b.b2[i] = b.b2[0];
+  }
+  V p0[3], p1[3], p2[3], n0[3], n1[3], n2[3];
+  for (int i = 0; i < simd::kLanes; ++i) {
+    const uint32_t* idx = &g.indices[3 * static_cast<size_t>(b.triangle[i])];
+    for (int c = 0; c < 3; ++c) {
+      p0[c][i] = g.positions[idx[0]][c];
+      p1[c][i] = g.positions[idx[1]][c];
+      p2[c][i] = g.positions[idx[2]][c];
+      n0[c][i] = g.normals[idx[0]][c];
+      n1[c][i] = g.normals[idx[1]][c];
+      n2[c][i] = g.normals[idx[2]][c];
     }
+  }
+  const V b0 = (1.0 - b.b1) - b.b2;
+  V e1[3], e2[3], p[3], face[3], n[3], to_eye[3];
+  for (int c = 0; c < 3; ++c) {
+    e1[c] = p1[c] - p0[c];
+    e2[c] = p2[c] - p0[c];
+    p[c] = (p0[c] + b.b1 * e1[c]) + b.b2 * e2[c];
+    n[c] = (b0 * n0[c] + b.b1 * n1[c]) + b.b2 * n2[c];
+    to_eye[c] = sc.eye[c] - p[c];
+  }
+  simd::cross(e1, e2, face);  // unnormalised until shadows need it
+  V face_or_z[3] = {face[0], face[1], face[2]};
+  const V z_axis[3] = {simd::splat(0.0), simd::splat(0.0), simd::splat(1.0)};
+  unit_or(face_or_z, z_axis);
+  unit_or(n, face_or_z);
+  // Seen from behind, a surface shows its other side.
+  const M behind = simd::dot(face, to_eye) < 0.0;
+  for (int c = 0; c < 3; ++c) {
+    face[c] = simd::select(behind, -face[c], face[c]);
+    n[c] = simd::select(behind, -n[c], n[c]);
+  }
+  b.px = p[0], b.py = p[1], b.pz = p[2];
+  b.nx = n[0], b.ny = n[1], b.nz = n[2];
+  const PreparedMaterial& m = *b.material;
+  if ((features & kSpecular) != 0) {
+    // With a bump map, apply_textures() normalises it (its fallback is the bumped normal).
+    if ((features & kBump) == 0 || !m.bump) unit_or(to_eye, n);
+    b.vx = to_eye[0], b.vy = to_eye[1], b.vz = to_eye[2];
+  }
+  for (int c = 0; c < ((features & kColour) ? 3 : 1); ++c) b.kd[c] = simd::splat(m.kd[c]);
+  b.w_scale = simd::splat(1.0);
+  if ((features & kShadows) != 0) {
+    unit_or(face, n);
+    for (int c = 0; c < 3; ++c) b.face[c] = face[c];
   }
 }
 
-// The lanes' texture lookups (prepare_lane() stored their coordinates): k_d times the
-// pattern, w(θ)'s reflectivity factor, and the bump map's perturbed normals.
+// The lanes' texture lookups: k_d times the pattern, w(θ)'s reflectivity factor, and the
+// bump map's perturbed normals.
 PHOSPHOR_LANES_INLINE void apply_textures(uint32_t features, SurfaceBatch& b) {
   const PreparedMaterial& m = *b.material;
-  auto coordinates = [&](V (&uv)[2]) -> V (&)[2] {
-    for (int i = b.count; i < simd::kLanes; ++i) uv[0][i] = uv[0][0], uv[1][i] = uv[1][0];
-    return uv;
-  };
+  const V p[3] = {b.px, b.py, b.pz};
   if ((features & kTextures) != 0 && m.pattern) {
-    const V(&uv)[2] = coordinates(b.pattern_uv);
-    V s[3];
+    V uv[2], s[3];
+    map_uv(m.pattern_map, p, uv);
     if ((features & kColour) == 0) {
       sample(*m.pattern, uv[0], uv[1], 0, 1, s);
       b.kd[0] = b.kd[0] * s[0];
@@ -53,27 +109,21 @@ PHOSPHOR_LANES_INLINE void apply_textures(uint32_t features, SurfaceBatch& b) {
     }
   }
   if ((features & kTextures) != 0 && m.reflectivity) {
-    const V(&uv)[2] = coordinates(b.reflectivity_uv);
+    V uv[2];
+    map_uv(m.reflectivity_map, p, uv);
     sample(*m.reflectivity, uv[0], uv[1], 0, 1, &b.w_scale);
   }
   if ((features & kBump) != 0 && m.bump) {
-    const V(&uv)[2] = coordinates(b.bump_uv);
-    V g[2];
-    gradient(*m.bump, uv[0], uv[1], g);
-    for (int i = 0; i < b.count; ++i) {
-      UvFrame frame;
-      frame.pu = b.bump_pu[i];
-      frame.pv = b.bump_pv[i];
-      const glm::dvec3 n = bump_normal({b.nx[i], b.ny[i], b.nz[i]}, frame, glm::dvec2{g[0][i], g[1][i]} * m.bump_height);
-      b.nx[i] = n.x;
-      b.ny[i] = n.y;
-      b.nz[i] = n.z;
-      if ((features & kSpecular) != 0) {
-        const glm::dvec3 v = safe_unit({b.vx[i], b.vy[i], b.vz[i]}, n);  // v held the direction to the eye
-        b.vx[i] = v.x;
-        b.vy[i] = v.y;
-        b.vz[i] = v.z;
-      }
+    V uv[2], pu[3], pv[3], slope[2];
+    map_uv_frame(m.bump_map, p, uv, pu, pv);
+    gradient(*m.bump, uv[0], uv[1], slope);
+    V n[3] = {b.nx, b.ny, b.nz};
+    bump_normal(n, pu, pv, slope[0] * m.bump_height, slope[1] * m.bump_height);
+    b.nx = n[0], b.ny = n[1], b.nz = n[2];
+    if ((features & kSpecular) != 0) {
+      V v[3] = {b.vx, b.vy, b.vz};  // the direction to the eye until now
+      unit_or(v, n);
+      b.vx = v[0], b.vy = v[1], b.vz = v[2];
     }
   }
 }
@@ -178,8 +228,8 @@ PHOSPHOR_LANES_INLINE void light_loop(const Prepared& sc, const SurfaceBatch& b,
 }
 
 PHOSPHOR_KERNEL_CLONES void shade_lanes(const Prepared& sc, uint32_t features, int variant, SurfaceBatch& b, V* out) {
+  surface_points(sc, features, b);
   apply_textures(features, b);
-  fill_unused_lanes(b);
   switch (variant) {
     case 0: return light_loop<false, false, false>(sc, b, out);
     case 1: return light_loop<true, false, false>(sc, b, out);

@@ -1,6 +1,6 @@
 // Double-precision lanes for the shading kernel: a GCC vector of kLanes doubles and the
 // few functions the model needs on it (sqrt, exp of a non-positive argument, log(1 − x),
-// acos), written with plain arithmetic so every instruction set computes the same bits:
+// acos, atan2), written with plain arithmetic so every instruction set computes the same bits:
 // the shading TU is built without FMA contraction, and the kernel's entry points are
 // cloned per instruction set (kernel.cpp), so a lane op is one AVX2 instruction or two
 // SSE2 ones with identical results (4 lanes: GCC lowers wider generic vectors' masks and
@@ -58,6 +58,15 @@ PHOSPHOR_LANES_INLINE V vfloor(V a) {
   return r;
 }
 
+// 3-vectors of lanes (x, y, z), in the order glm evaluates them, so lane results equal
+// glm::dot and glm::cross bit for bit.
+PHOSPHOR_LANES_INLINE V dot(const V a[3], const V b[3]) { return (a[0] * b[0] + a[1] * b[1]) + a[2] * b[2]; }
+PHOSPHOR_LANES_INLINE void cross(const V x[3], const V y[3], V out[3]) {
+  out[0] = x[1] * y[2] - y[1] * x[2];
+  out[1] = x[2] * y[0] - y[2] * x[0];
+  out[2] = x[0] * y[1] - y[0] * x[1];
+}
+
 namespace detail {
 inline constexpr double kLn2Hi = 6.93147180369123816490e-01;  // ln 2 with 32 low zero bits: k·kLn2Hi is exact
 inline constexpr double kLn2Lo = 1.90821492927058770002e-10;
@@ -84,6 +93,15 @@ inline constexpr double kAsinP[6] = {1.66666666666666657415e-01, -3.255658186224
                                      -4.00555345006794114027e-02, 7.91534994289814532176e-04, 3.47933107596021167570e-05};
 inline constexpr double kAsinQ[4] = {-2.40339491173441421878e+00, 2.02094576023350569471e+00, -6.88283971605453293030e-01,
                                      7.70381505559019352791e-02};
+// fdlibm's s_atan.c: atan t = t − t·(odd + even) for |t| ≤ 7/16, and π/4, π/2, π split
+// into a double and the rest.
+inline constexpr double kAtan[11] = {3.33333333333329318027e-01,  -1.99999999998764832476e-01, 1.42857142725034663711e-01,
+                                     -1.11111104054623557880e-01, 9.09088713343650656196e-02,  -7.69187620504482999495e-02,
+                                     6.66107313738753120669e-02,  -5.83357013379057348645e-02, 4.97687799461593236017e-02,
+                                     -3.65315727442169155270e-02, 1.62858201153657823623e-02};
+inline constexpr double kQuarterPiHi = 7.85398163397448278999e-01, kQuarterPiLo = 3.06161699786838301793e-17;
+inline constexpr double kHalfPiHi = 1.57079632679489655800e+00, kHalfPiLo = 6.12323399573676603587e-17;
+inline constexpr double kPiHi = 3.14159265358979311600e+00, kPiLo = 1.22464679914735317720e-16;
 }  // namespace detail
 
 // e^e for e in [−745, 0] (callers clamp), relative error a few ulp; subnormal results
@@ -126,20 +144,55 @@ PHOSPHOR_LANES_INLINE V log_one_minus(V x) {
   return k * kLn2Hi + (log_m + (k * kLn2Lo + correction));
 }
 
-// acos(c) in degrees for c in [0, 1] (clamped), absolute error ~1e-14°: asin on t ≤ ½,
-// through acos c = 2·asin √((1 − c)/2) above c = ½.
-PHOSPHOR_LANES_INLINE V acos_degrees(V c) {
+// acos(c) in radians, c clamped to [−1, 1] (NaN stays NaN), relative error a few ulp:
+// asin on t = |c| ≤ ½, through acos |c| = 2·asin √((1 − |c|)/2) above ½, and
+// acos c = π − acos |c| for c < 0.
+PHOSPHOR_LANES_INLINE V acos(V c) {
   using namespace detail;
-  c = vmin(vmax(c, splat(0.0)), splat(1.0));
-  const M high = c > 0.5;
-  const V t = select(high, vsqrt((1.0 - c) * 0.5), c);
+  const V x = vmin(vmax(c, splat(-1.0)), splat(1.0));
+  const V ax = select(x < 0.0, -x, x);
+  const M high = ax > 0.5;
+  const V t = select(high, vsqrt((1.0 - ax) * 0.5), ax);
   // asin t = t + t·z·P(z)/Q(z), z = t² ≤ ¼ (the rational form of fdlibm's e_asin.c).
   const V z = t * t;
   const V p = z * (kAsinP[0] + z * (kAsinP[1] + z * (kAsinP[2] + z * (kAsinP[3] + z * (kAsinP[4] + z * kAsinP[5])))));
   const V q = 1.0 + z * (kAsinQ[0] + z * (kAsinQ[1] + z * (kAsinQ[2] + z * kAsinQ[3])));
   const V a = t + t * (p / q);
-  const V radians = select(high, 2.0 * a, std::numbers::pi / 2 - a);
-  return radians * (180.0 / std::numbers::pi);
+  const V positive = select(high, 2.0 * a, std::numbers::pi / 2 - a);
+  const V negative = select(high, std::numbers::pi - 2.0 * a, std::numbers::pi / 2 + a);
+  return select(c == c, select(x < 0.0, negative, positive), c);
+}
+
+// acos(c) in degrees for c in [0, 1] (clamped; NaN gives 90°), absolute error ~1e-14°.
+PHOSPHOR_LANES_INLINE V acos_degrees(V c) {
+  return acos(vmin(vmax(c, splat(0.0)), splat(1.0))) * (180.0 / std::numbers::pi);
+}
+
+// atan2(y, x) in radians, relative error a few ulp, with libm's signs and special values:
+// ±0 and ±π for zero y (by the sign of x, −0 counting as negative), ±π/2 for zero x,
+// ±π/4 and ±3π/4 for two infinities, NaN if either is NaN. The ratio of the smaller to
+// the larger magnitude t ∈ [0, 1] is folded to |t'| ≤ tan(π/8) through
+// atan t = π/4 + atan((t − 1)/(t + 1)), then fdlibm's s_atan.c polynomial.
+PHOSPHOR_LANES_INLINE V atan2(V y, V x) {
+  using namespace detail;
+  const V ay = select(y < 0.0, -y, y), ax = select(x < 0.0, -x, x);
+  const M swap = ay > ax;
+  const V num = select(swap, ax, ay), den = select(swap, ay, ax);
+  // 0/0 and ∞/∞ are the only ratios that are not already right: 0 and 1.
+  const M both_infinite = num == __builtin_inf();
+  const V ratio = select(both_infinite, splat(1.0), num) / select(both_infinite | (den == 0.0), splat(1.0), den);
+  const M fold = ratio > 0.41421356237309503;
+  const V t = select(fold, (ratio - 1.0) / (ratio + 1.0), ratio);
+  const V z = t * t, w = z * z;
+  const V odd = z * (kAtan[0] + w * (kAtan[2] + w * (kAtan[4] + w * (kAtan[6] + w * (kAtan[8] + w * kAtan[10])))));
+  const V even = w * (kAtan[1] + w * (kAtan[3] + w * (kAtan[5] + w * (kAtan[7] + w * kAtan[9]))));
+  const V tail = t * (odd + even);
+  V angle = select(fold, kQuarterPiHi - ((tail - kQuarterPiLo) - t), t - tail);  // atan of the ratio, in [0, π/4]
+  angle = select(swap, kHalfPiHi - (angle - kHalfPiLo), angle);
+  const M x_negative = (M)x < 0;  // the sign bit: −0 too
+  angle = select(x_negative, kPiHi - (angle - kPiLo), angle);
+  angle = select((M)y < 0, -angle, angle);
+  return select((x == x) & (y == y), angle, x + y);
 }
 
 // cosⁿφ from x = 1 − cos φ (≥ 0) as exp(n·log(1 − x)); 0 where cos φ ≤ 0 or the result

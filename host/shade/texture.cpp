@@ -8,8 +8,6 @@
 namespace phosphor::shade {
 
 namespace {
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
-
 int wrap(int i, int n) {
   const int r = i % n;
   return r < 0 ? r + n : r;
@@ -33,71 +31,6 @@ MappingBasis prepare_mapping(const Mapping& m) {
   r.repeat = m.repeat;
   r.offset = m.offset;
   return r;
-}
-
-glm::dvec2 map_uv(const MappingBasis& m, const glm::dvec3& p) {
-  const glm::dvec3 d = p - m.origin;
-  switch (m.kind) {
-    case Mapping::Kind::kPlanar:
-      return glm::dvec2{glm::dot(d, m.a) / m.scale.x, glm::dot(d, m.b) / m.scale.y} + m.offset;
-    case Mapping::Kind::kSpherical: {
-      const double r = glm::length(d);
-      if (!(r > 0)) return m.offset;
-      const double phi = std::atan2(glm::dot(d, m.b), glm::dot(d, m.a));
-      const double theta = std::acos(std::fmax(-1.0, std::fmin(1.0, glm::dot(d, m.axis) / r)));
-      return glm::dvec2{phi / kTwoPi * m.repeat.x, theta / std::numbers::pi * m.repeat.y} + m.offset;
-    }
-    case Mapping::Kind::kCylindrical: {
-      const double phi = std::atan2(glm::dot(d, m.b), glm::dot(d, m.a));
-      return glm::dvec2{phi / kTwoPi * m.repeat.x, glm::dot(d, m.axis) / m.scale.y} + m.offset;
-    }
-  }
-  return m.offset;
-}
-
-UvFrame map_uv_frame(const MappingBasis& m, const glm::dvec3& p) {
-  UvFrame f;
-  f.uv = map_uv(m, p);
-  const glm::dvec3 d = p - m.origin;
-  switch (m.kind) {
-    case Mapping::Kind::kPlanar:
-      f.pu = m.a * m.scale.x;
-      f.pv = m.b * m.scale.y;
-      break;
-    case Mapping::Kind::kSpherical: {
-      const double r = glm::length(d);
-      if (!(r > 0)) break;
-      const double ca = glm::dot(d, m.a), cb = glm::dot(d, m.b), cz = glm::dot(d, m.axis);
-      const double rxy = std::sqrt(ca * ca + cb * cb);
-      if (!(rxy > 1e-12 * r)) break;  // at a pole the longitude has no derivative
-      const double cos_phi = ca / rxy, sin_phi = cb / rxy;
-      const double cos_t = cz / r, sin_t = rxy / r;
-      f.pu = (kTwoPi / m.repeat.x) * r * sin_t * (-sin_phi * m.a + cos_phi * m.b);
-      f.pv = (std::numbers::pi / m.repeat.y) * r *
-             (cos_t * cos_phi * m.a + cos_t * sin_phi * m.b - sin_t * m.axis);
-      break;
-    }
-    case Mapping::Kind::kCylindrical: {
-      const double ca = glm::dot(d, m.a), cb = glm::dot(d, m.b);
-      const double rxy = std::sqrt(ca * ca + cb * cb);
-      if (!(rxy > 0)) break;
-      f.pu = (kTwoPi / m.repeat.x) * (-cb * m.a + ca * m.b);
-      f.pv = m.axis * m.scale.y;
-      break;
-    }
-  }
-  return f;
-}
-
-glm::dvec3 bump_normal(const glm::dvec3& n, const UvFrame& f, glm::dvec2 g) {
-  if (g.x == 0.0 && g.y == 0.0) return n;
-  const glm::dvec3 c = glm::cross(f.pu, f.pv);
-  const double area = glm::length(c);
-  if (!(area > 0.0) || !std::isfinite(area)) return n;
-  const glm::dvec3 np = n + (g.x * glm::cross(n, f.pv) - g.y * glm::cross(n, f.pu)) / area;
-  const double len2 = glm::dot(np, np);
-  if (!(len2 > 1e-24) || !std::isfinite(len2)) return n;
-  return np / std::sqrt(len2);
 }
 
 Texture checker_texture(std::string name, int size, int squares, float low, float high) {

@@ -1,11 +1,13 @@
 // Pattern arrays wrapped around objects: planar, spherical and cylindrical mappings
-// from a world position to texture coordinates (with the surface derivatives Pu, Pv a
-// bump map needs), wrapped bilinear lookup, and Blinn's normal perturbation.
+// from world positions to texture coordinates (with the surface derivatives Pu, Pv a
+// bump map needs), wrapped bilinear lookup, and Blinn's normal perturbation, all on
+// kLanes points at a time (simd_math.h).
 #pragma once
 
-#include <glm/vec2.hpp>
 #include <cstdint>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <numbers>
 #include <string>
 
 #include "host/shade/scene.h"
@@ -29,20 +31,6 @@ struct MappingBasis {
   glm::dvec2 offset{0.0};
 };
 MappingBasis prepare_mapping(const Mapping& m);
-
-// Texture coordinates of p and the world-space derivatives of the surface position
-// with respect to u and v (zero where the mapping is singular: a pole, the axis).
-struct UvFrame {
-  glm::dvec2 uv{0.0};
-  glm::dvec3 pu{0.0};
-  glm::dvec3 pv{0.0};
-};
-glm::dvec2 map_uv(const MappingBasis& m, const glm::dvec3& p);
-UvFrame map_uv_frame(const MappingBasis& m, const glm::dvec3& p);
-
-// Blinn (1978): N' = N + (B_u·(N×P_v) − B_v·(N×P_u)) / |P_u×P_v|, renormalised; N is
-// returned unchanged when the perturbation is zero or the frame is singular.
-glm::dvec3 bump_normal(const glm::dvec3& n, const UvFrame& f, glm::dvec2 dbdudv);
 
 // A w×h grey pattern from a generator: a checkerboard of `squares`×`squares` cells
 // alternating low/high, or smooth value noise with `cells` lattice cells per side.
@@ -72,7 +60,88 @@ PHOSPHOR_LANES_INLINE Axis axis_texels(simd::V x, int n) {
   }
   return a;
 }
+
+PHOSPHOR_LANES_INLINE simd::V dot(const simd::V d[3], const glm::dvec3& a) { return (d[0] * a.x + d[1] * a.y) + d[2] * a.z; }
+
+// The mapping's (u, v) at p, and with kFrame the derivatives pu = ∂P/∂u, pv = ∂P/∂v.
+template <bool kFrame>
+PHOSPHOR_LANES_INLINE void map(const MappingBasis& m, const simd::V p[3], simd::V uv[2], simd::V pu[3], simd::V pv[3]) {
+  using simd::select;
+  using simd::splat;
+  constexpr double kTwoPi = 2.0 * std::numbers::pi;
+  const simd::V d[3] = {p[0] - m.origin.x, p[1] - m.origin.y, p[2] - m.origin.z};
+  const simd::V ca = dot(d, m.a), cb = dot(d, m.b);
+  if (m.kind == Mapping::Kind::kPlanar) {
+    uv[0] = ca / m.scale.x + m.offset.x;
+    uv[1] = cb / m.scale.y + m.offset.y;
+    if constexpr (kFrame) {
+      for (int c = 0; c < 3; ++c) pu[c] = splat(m.a[c] * m.scale.x), pv[c] = splat(m.b[c] * m.scale.y);
+    }
+    return;
+  }
+  const simd::V cz = dot(d, m.axis);
+  const simd::V phi = simd::atan2(cb, ca);
+  uv[0] = phi / kTwoPi * m.repeat.x + m.offset.x;
+  const simd::V rxy = kFrame ? simd::vsqrt(ca * ca + cb * cb) : simd::V{};
+  if (m.kind == Mapping::Kind::kCylindrical) {
+    uv[1] = cz / m.scale.y + m.offset.y;
+    if constexpr (kFrame) {
+      const simd::M regular = rxy > 0.0;
+      for (int c = 0; c < 3; ++c) {
+        pu[c] = select(regular, (kTwoPi / m.repeat.x) * (-cb * m.a[c] + ca * m.b[c]), splat(0.0));
+        pv[c] = splat(m.axis[c] * m.scale.y);
+      }
+    }
+    return;
+  }
+  // Spherical: θ from the pole; the centre itself maps to the offset.
+  const simd::V r = simd::vsqrt(simd::dot(d, d));
+  const simd::M off_centre = r > 0.0;
+  const simd::V theta = simd::acos(simd::vmax(simd::vmin(cz / r, splat(1.0)), splat(-1.0)));
+  uv[0] = select(off_centre, uv[0], splat(m.offset.x));
+  uv[1] = select(off_centre, theta / std::numbers::pi * m.repeat.y + m.offset.y, splat(m.offset.y));
+  if constexpr (kFrame) {
+    const simd::M regular = off_centre & (rxy > 1e-12 * r);  // at a pole the longitude has no derivative
+    const simd::V cos_phi = ca / rxy, sin_phi = cb / rxy;
+    const simd::V cos_t = cz / r, sin_t = rxy / r;
+    const simd::V su = ((kTwoPi / m.repeat.x) * r) * sin_t, sv = (std::numbers::pi / m.repeat.y) * r;
+    for (int c = 0; c < 3; ++c) {
+      pu[c] = select(regular, su * (-sin_phi * m.a[c] + cos_phi * m.b[c]), splat(0.0));
+      pv[c] = select(regular, sv * ((cos_t * cos_phi * m.a[c] + cos_t * sin_phi * m.b[c]) - sin_t * m.axis[c]), splat(0.0));
+    }
+  }
+}
 }  // namespace texture_detail
+
+// Texture coordinates uv[0] = u, uv[1] = v of kLanes points p (p[0] = x ...), and with
+// map_uv_frame the world-space derivatives of the surface position with respect to u and
+// v (zero where the mapping is singular: a pole, the axis). Any p is safe: non-finite
+// positions give non-finite coordinates, which sample() wraps to 0.
+PHOSPHOR_LANES_INLINE void map_uv(const MappingBasis& m, const simd::V p[3], simd::V uv[2]) {
+  texture_detail::map<false>(m, p, uv, nullptr, nullptr);
+}
+PHOSPHOR_LANES_INLINE void map_uv_frame(const MappingBasis& m, const simd::V p[3], simd::V uv[2], simd::V pu[3], simd::V pv[3]) {
+  texture_detail::map<true>(m, p, uv, pu, pv);
+}
+
+// Blinn (1978) at kLanes points: N' = N + (B_u·(N×P_v) − B_v·(N×P_u)) / |P_u×P_v|,
+// renormalised, for the bump heights' derivatives (bu, bv); a lane keeps its n where the
+// perturbation is zero or the frame or the result is singular.
+PHOSPHOR_LANES_INLINE void bump_normal(simd::V n[3], const simd::V pu[3], const simd::V pv[3], simd::V bu, simd::V bv) {
+  using simd::cross;
+  using simd::dot;
+  simd::V c[3], n_pv[3], n_pu[3], np[3];
+  cross(pu, pv, c);
+  const simd::V area = simd::vsqrt(dot(c, c));
+  cross(n, pv, n_pv);
+  cross(n, pu, n_pu);
+  for (int k = 0; k < 3; ++k) np[k] = n[k] + (bu * n_pv[k] - bv * n_pu[k]) / area;
+  const simd::V len2 = dot(np, np);
+  const simd::V len = simd::vsqrt(len2);
+  const simd::M perturbed = ~((bu == 0.0) & (bv == 0.0)) & (area > 0.0) & (area < __builtin_inf()) & (len2 > 1e-24) &
+                            (len2 < __builtin_inf());
+  for (int k = 0; k < 3; ++k) n[k] = simd::select(perturbed, np[k] / len, n[k]);
+}
 
 // Wrapped bilinear lookup at kLanes texture coordinates (u, v) (one repeat = [0, 1)) of
 // channels [first, first + count): out[k] gets channel first + k. Written as nested

@@ -1,5 +1,5 @@
 phosphor_test(shade_test
-  SOURCES lighting_test.cpp raster_test.cpp renderer_test.cpp scene_json_test.cpp shadow_lanes_test.cpp simd_math_test.cpp
+  SOURCES lighting_test.cpp raster_test.cpp renderer_test.cpp scene_json_test.cpp shadow_lanes_test.cpp simd_math_test.cpp texture_test.cpp
   LIBS phosphor::shade)
 phosphor_test(quantize_test
   SOURCES ordered_test.cpp cells_test.cpp error_diffusion_test.cpp quantizer_test.cpp dbs_test.cpp

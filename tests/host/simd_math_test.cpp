@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
 #include <numbers>
 
 // The lane functions take vectors by value; every call here is inlined.
@@ -31,6 +34,101 @@ TEST(SimdMath, AcosDegreesMatchesLibm) {
   EXPECT_EQ(acos_degrees(splat(1.0))[0], 0.0);
   EXPECT_NEAR(acos_degrees(splat(0.0))[0], 90.0, 1e-13);
   EXPECT_EQ(acos_degrees(splat(1.5))[0], 0.0) << "clamped";
+}
+
+// Relative error of a lane result against libm's, in units of the reference (exact zeros
+// and infinities must match exactly).
+double relative_error(double got, double ref) {
+  if (ref == 0.0 || std::isinf(ref)) return got == ref ? 0.0 : 1.0;
+  return std::abs((got - ref) / ref);
+}
+
+TEST(SimdMath, AcosMatchesLibmOverMinusOneToOne) {
+  double worst = 0;
+  for_lanes(-1.0, 1.0, 40001, [&](V c) {
+    const V got = acos(c);
+    for (int l = 0; l < kLanes; ++l) worst = std::max(worst, relative_error(got[l], std::acos(c[l])));
+  });
+  // Near ±1 and ±½ (the branch points) and tiny arguments.
+  for (double c : {1.0, 1 - 0x1p-53, 1 - 1e-12, 0.9999, 0.5000000000000001, 0.5, 0.49999999999999994, 1e-300, 0.0, -0.0,
+                   -1e-300, -0.49999999999999994, -0.5, -0.5000000000000001, -0.9999, -1 + 1e-12, -1 + 0x1p-53, -1.0}) {
+    worst = std::max(worst, relative_error(acos(splat(c))[0], std::acos(c)));
+  }
+  EXPECT_LE(worst, 1e-15) << "a few ulp";
+  EXPECT_EQ(acos(splat(1.0))[0], 0.0);
+  EXPECT_EQ(acos(splat(-1.0))[0], std::numbers::pi);
+  EXPECT_EQ(acos(splat(2.0))[0], 0.0) << "clamped";
+  EXPECT_EQ(acos(splat(-2.0))[0], std::numbers::pi) << "clamped";
+  EXPECT_EQ(acos(splat(-__builtin_inf()))[0], std::numbers::pi) << "clamped";
+  EXPECT_TRUE(std::isnan(acos(splat(__builtin_nan("")))[0]));
+}
+
+TEST(SimdMath, AcosDegreesIsAcosInDegrees) {
+  for_lanes(0.0, 1.0, 4001, [&](V c) {
+    const V deg = acos_degrees(c), rad = acos(c);
+    for (int l = 0; l < kLanes; ++l) EXPECT_EQ(deg[l], rad[l] * (180.0 / std::numbers::pi));
+  });
+  EXPECT_EQ(acos_degrees(splat(-0.5))[0], 90.0) << "clamped to [0, 1]";
+  EXPECT_EQ(acos_degrees(splat(__builtin_nan("")))[0], 90.0) << "NaN counts as 0";
+}
+
+TEST(SimdMath, Atan2MatchesLibmAllAroundAndAcrossMagnitudes) {
+  double worst = 0;
+  auto check = [&](V y, V x) {
+    const V got = atan2(y, x);
+    for (int l = 0; l < kLanes; ++l) {
+      const double ref = std::atan2(y[l], x[l]);
+      const double e = relative_error(got[l], ref);
+      worst = std::max(worst, e);
+      if (e > 1e-15) ADD_FAILURE() << "atan2(" << y[l] << ", " << x[l] << ") = " << got[l] << ", libm " << ref;
+    }
+  };
+  // Dense in angle (every octant, both sides of each fold point), at radii 1e-300..1e300.
+  for (double radius : {1e-300, 1e-20, 1e-3, 1.0, 7.5, 1e20, 1e300}) {
+    for_lanes(-std::numbers::pi, std::numbers::pi, 40001, [&](V angle) {
+      V y, x;
+      for (int l = 0; l < kLanes; ++l) y[l] = radius * std::sin(angle[l]), x[l] = radius * std::cos(angle[l]);
+      check(y, x);
+    });
+  }
+  // Ratios near the fold (tan π/8) and near 1, and very unequal magnitudes.
+  for (double t : {0.41421356237309503, 0.41421356237309506, 0.4142135623730951, 0.9999999999999999, 1.0, 1.0000000000000002,
+                   1e-300, 1e-17, 1e17, 1e300}) {
+    for (double sy : {1.0, -1.0}) {
+      for (double sx : {1.0, -1.0}) check(splat(sy * t), splat(sx * 1.0));
+    }
+  }
+  EXPECT_LE(worst, 1e-15) << "a few ulp";
+}
+
+TEST(SimdMath, Atan2SpecialValuesAreLibms) {
+  auto all = [](double x) { return V{x, x, x, x}; };  // splat() adds to +0, which turns −0 into +0
+  const double inf = __builtin_inf(), nan = __builtin_nan("");
+  const double values[] = {0.0, -0.0, 1.0, -1.0, 1e-310, -1e-310, 1e308, -1e308, inf, -inf, nan};
+  for (double y : values) {
+    for (double x : values) {
+      const double got = atan2(all(y), all(x))[0], ref = std::atan2(y, x);
+      if (std::isnan(ref)) {
+        EXPECT_TRUE(std::isnan(got)) << y << ", " << x;
+        continue;
+      }
+      EXPECT_LE(relative_error(got, ref), 1e-15) << y << ", " << x;
+      EXPECT_EQ(std::signbit(got), std::signbit(ref)) << y << ", " << x;
+    }
+  }
+  EXPECT_EQ(atan2(all(0.0), all(-0.0))[0], std::numbers::pi);
+  EXPECT_TRUE(std::signbit(atan2(all(-0.0), all(0.0))[0]));
+  EXPECT_EQ(atan2(splat(1.0), splat(0.0))[0], std::numbers::pi / 2);
+}
+
+TEST(SimdMath, DotAndCrossAreGlmsBitForBit) {
+  const glm::dvec3 a{0.1, -2.7, 3.3}, b{-1.3e-3, 0.77, 5.1};
+  const V va[3] = {splat(a.x), splat(a.y), splat(a.z)}, vb[3] = {splat(b.x), splat(b.y), splat(b.z)};
+  EXPECT_EQ(dot(va, vb)[0], glm::dot(a, b));
+  V c[3];
+  cross(va, vb, c);
+  const glm::dvec3 ref = glm::cross(a, b);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(c[k][0], ref[k]);
 }
 
 TEST(SimdMath, LogOneMinusMatchesLog1p) {
