@@ -89,29 +89,10 @@ void for_lanes(const std::vector<glm::dvec3>& pts, F&& f) {
   }
 }
 
-TEST(Texture, PlanarMappingIsTheScalarFormulaBitForBit) {
-  const MappingBasis m = mapping(Mapping::Kind::kPlanar);
-  const std::vector<glm::dvec3> pts = points_around(m);
-  for_lanes(pts, [&](const V p[3], size_t i) {
-    V uv[2], fuv[2], pu[3], pv[3];
-    map_uv(m, p, uv);
-    map_uv_frame(m, p, fuv, pu, pv);
-    for (int l = 0; l < kLanes && i + l < pts.size(); ++l) {
-      const glm::dvec2 ref = reference_uv(m, pts[i + l]);
-      EXPECT_EQ(uv[0][l], ref.x);
-      EXPECT_EQ(uv[1][l], ref.y);
-      EXPECT_EQ(fuv[0][l], ref.x);
-      EXPECT_EQ(fuv[1][l], ref.y);
-      for (int c = 0; c < 3; ++c) {
-        EXPECT_EQ(pu[c][l], m.a[c] * m.scale.x);
-        EXPECT_EQ(pv[c][l], m.b[c] * m.scale.y);
-      }
-    }
-  });
-}
-
-TEST(Texture, SphericalAndCylindricalMappingsMatchLibm) {
-  for (Mapping::Kind kind : {Mapping::Kind::kSpherical, Mapping::Kind::kCylindrical}) {
+// Planar coordinates are the scalar formula bit for bit; spherical and cylindrical ones
+// differ from libm's atan2 and acos by a few ulp.
+TEST(Texture, MappingsMatchTheScalarFormulas) {
+  for (Mapping::Kind kind : {Mapping::Kind::kPlanar, Mapping::Kind::kSpherical, Mapping::Kind::kCylindrical}) {
     const MappingBasis m = mapping(kind);
     const std::vector<glm::dvec3> pts = points_around(m);
     double worst = 0;
@@ -124,10 +105,14 @@ TEST(Texture, SphericalAndCylindricalMappingsMatchLibm) {
         worst = std::max({worst, std::abs(uv[0][l] - ref.x), std::abs(uv[1][l] - ref.y)});
         EXPECT_EQ(fuv[0][l], uv[0][l]);
         EXPECT_EQ(fuv[1][l], uv[1][l]);
+        for (int c = 0; c < 3 && kind == Mapping::Kind::kPlanar; ++c) {
+          EXPECT_EQ(pu[c][l], m.a[c] * m.scale.x);
+          EXPECT_EQ(pv[c][l], m.b[c] * m.scale.y);
+        }
       }
     });
     // u and v are O(1): a few ulp of atan2 and acos, scaled by repeat/2π.
-    EXPECT_LE(worst, 2e-15) << static_cast<int>(kind);
+    EXPECT_LE(worst, kind == Mapping::Kind::kPlanar ? 0.0 : 2e-15) << static_cast<int>(kind);
   }
 }
 
