@@ -14,6 +14,8 @@
 #include <mutex>
 #include <thread>
 
+#include "driver/error.h"
+
 namespace phosphor::shade {
 
 void VisibilityBuffer::reset(int w, int h, bool only_depth) {
@@ -515,15 +517,16 @@ bool cpu_has_avx2() {
   return yes;
 }
 
-// Transforms every vertex and sets up the job's triangles into `setups`, `threads` slices in order.
-void setup_all(Context& c, std::vector<std::vector<Setup>>& setups) {
+// Transforms every vertex (unless `transformed`: c's vertex arrays hold them already) and
+// sets up the job's triangles into `setups`, `threads` slices in order.
+void setup_all(Context& c, bool transformed, std::vector<std::vector<Setup>>& setups) {
   const Geometry& g = *c.job.geometry;
   const int threads = std::max(1, c.job.threads);
   c.clip.resize(g.positions.size());
   c.screen.resize(g.positions.size());
   c.code.resize(g.positions.size());
   const int vchunks = static_cast<int>(std::min<size_t>(threads, std::max<size_t>(1, g.positions.size() / 4096 + 1)));
-  parallel_for(vchunks, threads, [&](int k) {
+  if (!transformed) parallel_for(vchunks, threads, [&](int k) {
     const size_t n = g.positions.size();
     const size_t lo = n * k / vchunks, hi = n * (k + 1) / vchunks;
     for (size_t i = lo; i < hi; ++i) {
@@ -543,9 +546,20 @@ void setup_all(Context& c, std::vector<std::vector<Setup>>& setups) {
   });
 }
 
+// What a scratch's vertex arrays were last transformed for.
+struct VertexTransform {
+  const Geometry* geometry = nullptr;
+  size_t vertices = 0;
+  glm::dmat4 view_projection{0.0};
+  Projection projection = Projection::kPerspective;
+  int width = 0, height = 0;
+  bool operator==(const VertexTransform&) const = default;
+};
+
 }  // namespace
 
 struct RasterScratch::Buffers {
+  VertexTransform transformed;  // what clip, screen and code hold (geometry null: nothing)
   std::vector<glm::dvec4> clip;
   std::vector<Screen> screen;
   std::vector<uint8_t> code;
@@ -558,15 +572,20 @@ RasterScratch::~RasterScratch() = default;
 namespace {
 
 // Sets up the job's triangles, bins them into tiles, and for each tile calls
-// begin_tile(x0, y0, x1, y1) and then per_setup(tile, setup, x0, y0, x1, y1) for every
-// setup touching it, in list order; each tile is handled by one of the job's threads.
-template <typename BeginTile, typename PerSetup>
-void for_each_tile_setup(const RasterJob& job, int width, int height, BeginTile&& begin_tile, PerSetup&& per_setup) {
+// tile_fn(t, x0, y0, x1, y1, each_setup) on one of the job's threads, where
+// each_setup(f) calls f(setup) for every setup touching the tile, in list order.
+template <typename TileFn>
+void for_each_tile_setup(const RasterJob& job, int width, int height, TileFn&& tile_fn) {
   RasterScratch local;
   RasterScratch::Buffers& b = (job.scratch ? *job.scratch : local).buffers();
   Context c{job, width, height, b.clip, b.screen, b.code};
+  const VertexTransform transform{job.geometry, job.geometry->positions.size(), job.view_projection, job.projection,
+                                  width, height};
+  const bool transformed = job.reuse_vertices && b.transformed == transform;
+  b.transformed = {};  // invalid while the arrays change (and if setting up throws)
   std::vector<std::vector<Setup>>& setups = b.setups;
-  setup_all(c, setups);
+  setup_all(c, transformed, setups);
+  b.transformed = transform;
   const int tiles_x = (width + kTileSize - 1) / kTileSize;
   const int tiles = tile_count(width, height);
   // Bin: for every slice, the setups touching each tile, in order.
@@ -585,10 +604,11 @@ void for_each_tile_setup(const RasterJob& job, int width, int height, BeginTile&
   parallel_for(tiles, job.threads, [&](int t) {
     const int x0 = (t % tiles_x) * kTileSize, y0 = (t / tiles_x) * kTileSize;
     const int x1 = std::min(width, x0 + kTileSize) - 1, y1 = std::min(height, y0 + kTileSize) - 1;
-    begin_tile(x0, y0, x1, y1);
-    for (size_t k = 0; k < setups.size(); ++k) {
-      for (uint32_t i : bins[k][t]) per_setup(t, setups[k][i], x0, y0, x1, y1);
-    }
+    tile_fn(t, x0, y0, x1, y1, [&](auto&& per_setup) {
+      for (size_t k = 0; k < setups.size(); ++k) {
+        for (uint32_t i : bins[k][t]) per_setup(setups[k][i]);
+      }
+    });
   });
 }
 
@@ -610,39 +630,54 @@ void rasterize(const RasterJob& job, VisibilityBuffer& out) {
       if (!out.depth_only) std::fill(out.triangle.begin() + a, out.triangle.begin() + b, kNoTriangle);
     }
   };
-  for_each_tile_setup(job, out.width, out.height, clear_tile, [&](int, const Setup& s, int x0, int y0, int x1, int y1) {
-    if (out.depth_only) {
-      raster_setup(s, x0, y0, x1, y1, [&](int x, int y, float l1, float l2) {
-        const float key = interpolate_key(s, l1, l2);
-        const size_t p = out.index(x, y);
-        if (key > out.depth[p] && key >= min_key) out.depth[p] = key;
-      });
-    } else {
-      if (simd && raster_visibility_avx2(s, x0, y0, x1, y1, min_key, out)) return;
-      raster_setup(s, x0, y0, x1, y1, [&](int x, int y, float l1, float l2) {
-        const float key = interpolate_key(s, l1, l2);
-        const size_t p = out.index(x, y);
-        if (key > out.depth[p] && key >= min_key) {
-          out.depth[p] = key;
-          out.triangle[p] = s.triangle;
-          original_barycentrics(s, l1, l2, key, out.b1[p], out.b2[p]);
-        }
-      });
-    }
+  for_each_tile_setup(job, out.width, out.height, [&](int, int x0, int y0, int x1, int y1, auto&& each_setup) {
+    clear_tile(x0, y0, x1, y1);
+    each_setup([&](const Setup& s) {
+      if (out.depth_only) {
+        raster_setup(s, x0, y0, x1, y1, [&](int x, int y, float l1, float l2) {
+          const float key = interpolate_key(s, l1, l2);
+          const size_t p = out.index(x, y);
+          if (key > out.depth[p] && key >= min_key) out.depth[p] = key;
+        });
+      } else {
+        if (simd && raster_visibility_avx2(s, x0, y0, x1, y1, min_key, out)) return;
+        raster_setup(s, x0, y0, x1, y1, [&](int x, int y, float l1, float l2) {
+          const float key = interpolate_key(s, l1, l2);
+          const size_t p = out.index(x, y);
+          if (key > out.depth[p] && key >= min_key) {
+            out.depth[p] = key;
+            out.triangle[p] = s.triangle;
+            original_barycentrics(s, l1, l2, key, out.b1[p], out.b2[p]);
+          }
+        });
+      }
+    });
   });
   out.pending_clear = false;
 }
 
-void for_each_fragment(const RasterJob& job, int width, int height,
-                       const std::function<void(const Fragment&)>& visit) {
-  for_each_tile_setup(job, width, height, [](int, int, int, int) {}, [&](int tile, const Setup& s, int x0, int y0, int x1, int y1) {
-    raster_setup(s, x0, y0, x1, y1, [&](int x, int y, float l1, float l2) {
-      const float key = interpolate_key(s, l1, l2);
-      if (key < job.min_key) return;
-      Fragment f{x, y, key, s.triangle, 0, 0, tile};
-      original_barycentrics(s, l1, l2, key, f.b1, f.b2);
-      visit(f);
+void for_each_fragment(const RasterJob& job, int width, int height, const VisibilityBuffer* nearer_than,
+                       const FragmentVisitor& visit) {
+  if (nearer_than && (nearer_than->width != width || nearer_than->height != height || nearer_than->pending_clear)) {
+    throw Error(ErrorCode::kInternal, "for_each_fragment: the depth-test buffer must be drawn at the frame's size first");
+  }
+  const float* const depth = nearer_than ? nearer_than->depth.data() : nullptr;
+  for_each_tile_setup(job, width, height, [&](int t, int x0, int y0, int x1, int y1, auto&& each_setup) {
+    // A tile's fragments, in a buffer this thread reuses from tile to tile.
+    thread_local std::vector<Fragment> spare;
+    std::vector<Fragment> fragments = std::move(spare);
+    fragments.clear();
+    each_setup([&](const Setup& s) {
+      raster_setup(s, x0, y0, x1, y1, [&](int x, int y, float l1, float l2) {
+        const float key = interpolate_key(s, l1, l2);
+        if (key < job.min_key) return;
+        if (depth && !(key > depth[static_cast<size_t>(y) * width + x])) return;
+        Fragment& f = fragments.emplace_back(Fragment{x, y, key, s.triangle, 0, 0});
+        original_barycentrics(s, l1, l2, key, f.b1, f.b2);
+      });
     });
+    if (!fragments.empty()) visit(t, fragments.data(), fragments.size());
+    spare = std::move(fragments);
   });
 }
 

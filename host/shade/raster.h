@@ -69,24 +69,34 @@ struct RasterJob {
   int threads = 1;
   RasterScratch* scratch = nullptr;  // optional: reused working memory
   bool simd = true;  // the AVX2 visibility loop where the CPU has it; false: the scalar loop it matches bit for bit
+  // The scratch already holds the geometry's vertices transformed for this job: its previous
+  // call drew the same (unchanged) geometry with the same view_projection, projection and
+  // frame size (the transparent pass after the opaque one). The transform is then skipped;
+  // if those do not match what the scratch holds, the vertices are transformed as usual.
+  bool reuse_vertices = false;
 };
 
 // Depth-tested rasterization of the job's triangles into `out` (already reset).
 void rasterize(const RasterJob& job, VisibilityBuffer& out);
 
-// Every fragment of the job's triangles with no depth test (the caller tests): used for
-// the depth-sorted transparent pass. Tiles run on the job's threads; within a tile, and
-// so at every pixel, fragments come triangle by triangle in list order.
+// Every fragment of the job's triangles with depth tests but no depth writes: used for the
+// depth-sorted transparent pass. Fragments beyond the far plane (job.min_key) are dropped,
+// and with `nearer_than` (a buffer the same size, already drawn) so is every fragment that
+// is not nearer than its depth at the fragment's pixel. Tiles run on the job's threads;
+// visit(tile, fragments, count) receives all of a tile's fragments at once (tiles without
+// any are not visited), tile in [0, tile_count(width, height)), one call per tile, so
+// one thread at a time per tile. Within a tile, and so at every pixel, fragments come
+// triangle by triangle in list order.
 struct Fragment {
   int x, y;
   float key;
   uint32_t triangle;
   float b1, b2;
-  int tile;  // in [0, tile_count(width, height)): one thread at a time visits a tile
 };
 int tile_count(int width, int height);
-void for_each_fragment(const RasterJob& job, int width, int height,
-                       const std::function<void(const Fragment&)>& visit);
+using FragmentVisitor = std::function<void(int tile, const Fragment* fragments, size_t count)>;
+void for_each_fragment(const RasterJob& job, int width, int height, const VisibilityBuffer* nearer_than,
+                       const FragmentVisitor& visit);
 
 // The camera's view-projection (OpenGL clip conventions) and the nearness key of its far plane.
 glm::dmat4 view_projection(const Camera& camera, int width, int height);

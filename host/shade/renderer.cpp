@@ -36,56 +36,69 @@ inline float store(double v, size_t& replaced) {
   return v > 0.0 ? FLT_MAX : 0.0f;  // NaN and negatives (impossible by construction) become 0
 }
 
+// Stores a shaded value at a pixel's samples (`channels` of them: 3 for RGB, 1 for grey).
 template <typename C>
-void write_pixel(Frame<float>& out, int x, int y, const C& value, size_t& replaced) {
-  if (out.channels() == 3) {
+inline void write_pixel(float* pixel, int channels, const C& value, size_t& replaced) {
+  if (channels == 3) {
     if constexpr (std::is_same_v<C, Rgb>) {
-      for (int c = 0; c < 3; ++c) out.at(x, y, c) = store(value[c], replaced);
+      for (int c = 0; c < 3; ++c) pixel[c] = store(value[c], replaced);
     } else {
       const float s = store(value, replaced);
-      for (int c = 0; c < 3; ++c) out.at(x, y, c) = s;
+      for (int c = 0; c < 3; ++c) pixel[c] = s;
     }
   } else {
-    if constexpr (std::is_same_v<C, Rgb>) out.at(x, y) = store(luminance(value), replaced);
-    else out.at(x, y) = store(value, replaced);
+    if constexpr (std::is_same_v<C, Rgb>) pixel[0] = store(luminance(value), replaced);
+    else pixel[0] = store(value, replaced);
   }
 }
 
 struct ShadeJob {
   const Prepared* scene;
   const VisibilityBuffer* vb;
-  Frame<float>* out;
+  Frame<float>* out;  // the visibility buffer's size
   int threads;
 };
 
+struct ShadeCounts {
+  size_t replaced = 0;  // non-finite or out-of-range results stored as 0 or FLT_MAX
+  size_t shaded = 0;    // pixels with a visible surface
+};
+
 template <uint32_t F>
-size_t shade_frame(const ShadeJob& job) {
+ShadeCounts shade_frame(const ShadeJob& job) {
   const VisibilityBuffer& vb = *job.vb;
   const Prepared& sc = *job.scene;
   constexpr int kRows = 8;
   const int chunks = (vb.height + kRows - 1) / kRows;
-  std::vector<size_t> replaced(chunks, 0);
+  std::vector<ShadeCounts> counts(chunks);
+  const int channels = job.out->channels();
+  float* const samples = job.out->samples().data();  // pixel i's samples at i·channels: same layout as vb
   parallel_for(chunks, job.threads, [&](int c) {
+    ShadeCounts count;  // on this thread's stack: chunks side by side in `counts` share cache lines
     auto shader = batch_shader<F>(sc, [&](size_t i, const simd::V* out, int lane, const glm::dvec3&) {
-      const int x = static_cast<int>(i % vb.width), y = static_cast<int>(i / vb.width);
-      if constexpr ((F & kColour) != 0) write_pixel(*job.out, x, y, Rgb{out[0][lane], out[1][lane], out[2][lane]}, replaced[c]);
-      else write_pixel(*job.out, x, y, out[0][lane], replaced[c]);
+      float* const pixel = samples + i * channels;
+      if constexpr ((F & kColour) != 0) write_pixel(pixel, channels, Rgb{out[0][lane], out[1][lane], out[2][lane]}, count.replaced);
+      else write_pixel(pixel, channels, out[0][lane], count.replaced);
     });
-    const int y1 = std::min(vb.height, (c + 1) * kRows);
-    for (int y = c * kRows; y < y1; ++y) {
-      // The frame may hold an older image: clear the row (in cache, on this thread) first.
-      std::fill(job.out->row(y), job.out->row(y) + static_cast<size_t>(vb.width) * job.out->channels(), 0.0f);
-      for (int x = 0; x < vb.width; ++x) {
-        const size_t i = vb.index(x, y);
-        const uint32_t tri = vb.triangle[i];
-        if (tri == kNoTriangle) continue;  // background: no light reaches the eye
-        shader.add(tri, vb.b1[i], vb.b2[i], i);
+    const size_t i0 = vb.index(0, c * kRows), i1 = vb.index(0, std::min(vb.height, (c + 1) * kRows));
+    for (size_t i = i0; i < i1; ++i) {
+      const uint32_t tri = vb.triangle[i];
+      if (tri == kNoTriangle) {
+        // Background: no light reaches the eye (the frame may hold an older image).
+        std::fill_n(samples + i * channels, channels, 0.0f);
+        continue;
       }
+      ++count.shaded;
+      shader.add(tri, vb.b1[i], vb.b2[i], i);
     }
     shader.finish();
+    counts[c] = count;
   });
-  size_t total = 0;
-  for (size_t r : replaced) total += r;
+  ShadeCounts total;
+  for (const ShadeCounts& c : counts) {
+    total.replaced += c.replaced;
+    total.shaded += c.shaded;
+  }
   return total;
 }
 
@@ -102,9 +115,8 @@ struct TransparentScratch {
   std::vector<std::pair<double, uint32_t>> order;           // depth-sort keys
   std::vector<uint32_t> sorted;                             // triangles, farthest first
   std::vector<std::vector<TransparentFragment>> per_tile;  // each tile's fragments in blend order
-  std::vector<TransparentFragment> fragments;               // every tile's, tile after tile
-  std::vector<size_t> tile_start;                           // per tile into `fragments`, plus the end
-  std::vector<Rgb> colour;                                  // I_t per fragment (grey kernels use .r)
+  std::vector<size_t> tile_start;                           // per tile: its first fragment's number, plus the end
+  std::vector<Rgb> colour;                                  // I_t per fragment number (grey kernels use .r)
   std::vector<uint32_t> source;                             // pixel I_b comes from, or kOwnPixel
   Frame<float> behind;                                      // the opaque image, for shifted paths
 };
@@ -121,7 +133,8 @@ struct BlendJob {
 // The depth-sorted transparent pass: I = r·I_t + (1 − r)·I_b, back to front. Three steps, so
 // that the costly one balances across threads however few tiles the transparent surfaces
 // cover: collect the visible fragments per tile (in blend order), shade all of them in
-// even chunks, then blend each tile's fragments in order (tiles own their pixels).
+// even chunks of the fragments numbered tile after tile, then blend each tile's fragments
+// in order (tiles own their pixels).
 template <uint32_t F>
 size_t blend_transparent(const BlendJob& job, size_t& fragments) {
   Frame<float>& out = *job.out;
@@ -135,29 +148,37 @@ size_t blend_transparent(const BlendJob& job, size_t& fragments) {
 
   ts.per_tile.resize(tiles);
   for (auto& t : ts.per_tile) t.clear();
-  for_each_fragment(*job.raster, out.width(), out.height(), [&](const Fragment& f) {
-    const size_t i = vb.index(f.x, f.y);
-    if (!(f.key > vb.depth[i])) return;  // hidden by an opaque surface
-    ts.per_tile[f.tile].push_back({static_cast<uint32_t>(i), f.triangle, f.b1, f.b2});
+  // The opaque surfaces' depth hides what is behind them.
+  for_each_fragment(*job.raster, out.width(), out.height(), &vb, [&](int t, const Fragment* f, size_t count) {
+    std::vector<TransparentFragment>& list = ts.per_tile[t];
+    list.resize(count);
+    for (size_t k = 0; k < count; ++k) list[k] = {static_cast<uint32_t>(vb.index(f[k].x, f[k].y)), f[k].triangle, f[k].b1, f[k].b2};
   });
   ts.tile_start.assign(tiles + 1, 0);
   for (int t = 0; t < tiles; ++t) ts.tile_start[t + 1] = ts.tile_start[t] + ts.per_tile[t].size();
   const size_t n = ts.tile_start[tiles];
-  ts.fragments.resize(n);
   ts.colour.resize(n);
   ts.source.resize(n);
-  for (int t = 0; t < tiles; ++t) std::copy(ts.per_tile[t].begin(), ts.per_tile[t].end(), ts.fragments.begin() + ts.tile_start[t]);
 
+  // Fragment number j is fragment j − tile_start[t] of the tile t holding it.
+  auto tile_of = [&](size_t j) {
+    return static_cast<int>(std::upper_bound(ts.tile_start.begin(), ts.tile_start.end(), j) - ts.tile_start.begin()) - 1;
+  };
+  auto fragment = [&](size_t j) -> const TransparentFragment& {
+    const int t = tile_of(j);
+    return ts.per_tile[t][j - ts.tile_start[t]];
+  };
   const int threads = job.raster->threads;
   constexpr size_t kChunk = 512;
   parallel_for(static_cast<int>((n + kChunk - 1) / kChunk), threads, [&](int c) {
-    const size_t j1 = std::min(n, (c + 1) * kChunk);
+    const size_t j0 = c * kChunk, j1 = std::min(n, j0 + kChunk);
     auto shader = batch_shader<F>(*job.scene, [&](size_t j, const simd::V* it, int lane, const glm::dvec3& normal) {
       if constexpr ((F & kColour) != 0) ts.colour[j] = Rgb{it[0][lane], it[1][lane], it[2][lane]};
       else ts.colour[j].r = it[0][lane];
-      const TransparentFragment& f = ts.fragments[j];
-      const PreparedMaterial& m = job.scene->materials[material_of(*job.scene, f.triangle)];
       ts.source[j] = kOwnPixel;
+      if (!shifts) return;
+      const TransparentFragment& f = fragment(j);
+      const PreparedMaterial& m = job.scene->materials[material_of(*job.scene, f.triangle)];
       if (m.refraction_shift != 0.0) {
         const int x = static_cast<int>(f.pixel % out.width()), y = static_cast<int>(f.pixel / out.width());
         const double h = out.height();
@@ -166,8 +187,10 @@ size_t blend_transparent(const BlendJob& job, size_t& fragments) {
         ts.source[j] = static_cast<uint32_t>(vb.index(bx, by));
       }
     });
-    for (size_t j = c * kChunk; j < j1; ++j) {
-      const TransparentFragment& f = ts.fragments[j];
+    int t = tile_of(j0);
+    for (size_t j = j0; j < j1; ++j) {
+      while (j >= ts.tile_start[t + 1]) ++t;
+      const TransparentFragment& f = ts.per_tile[t][j - ts.tile_start[t]];
       shader.add(f.triangle, f.b1, f.b2, j);
     }
     shader.finish();
@@ -177,8 +200,10 @@ size_t blend_transparent(const BlendJob& job, size_t& fragments) {
   const int channels = out.channels();
   float* const dst = out.samples().data();
   parallel_for(tiles, threads, [&](int t) {
-    for (size_t j = ts.tile_start[t]; j < ts.tile_start[t + 1]; ++j) {
-      const TransparentFragment& f = ts.fragments[j];
+    const std::vector<TransparentFragment>& list = ts.per_tile[t];
+    for (size_t k = 0; k < list.size(); ++k) {
+      const TransparentFragment& f = list[k];
+      const size_t j = ts.tile_start[t] + k;
       const PreparedMaterial& m = job.scene->materials[g.objects[g.triangle_object[f.triangle]].material];
       const float* src = ts.source[j] == kOwnPixel ? dst + static_cast<size_t>(f.pixel) * channels
                                                     : ts.behind.samples().data() + static_cast<size_t>(ts.source[j]) * channels;
@@ -197,7 +222,7 @@ size_t blend_transparent(const BlendJob& job, size_t& fragments) {
   return total;
 }
 
-using ShadeFn = size_t (*)(const ShadeJob&);
+using ShadeFn = ShadeCounts (*)(const ShadeJob&);
 using BlendFn = size_t (*)(const BlendJob&, size_t&);
 
 template <size_t... I>
@@ -395,8 +420,9 @@ void Renderer::render_into(Frame<float>& frame, int width, int height, const Ren
   {
     const auto t = Clock::now();
     ShadeJob sj{&sc, &vb, &frame, threads};
-    stats.replaced_nonfinite += kShadeKernels[stats.kernel](sj);
-    for (uint32_t tri : vb.triangle) stats.shaded_pixels += tri != kNoTriangle;
+    const ShadeCounts counts = kShadeKernels[stats.kernel](sj);
+    stats.replaced_nonfinite += counts.replaced;
+    stats.shaded_pixels += counts.shaded;
     std::string note = "kernel:";
     for (const std::string& n : feature_names(stats.kernel)) note += " " + n;
     if (stats.kernel == 0) note += " ambient+diffuse only";
@@ -423,6 +449,7 @@ void Renderer::render_into(Frame<float>& frame, int width, int height, const Ren
     RasterJob tj = job;
     tj.triangles = &sorted;
     tj.cull_back_faces = false;  // both walls of a glass solid transmit
+    tj.reuse_vertices = true;     // the opaque pass transformed the same geometry for the same view
     const glm::dvec3 forward = glm::normalize(scene_.camera.target - scene_.camera.eye);
     const glm::dvec3 right = glm::normalize(glm::cross(forward, scene_.camera.up));
     const glm::dvec3 up = glm::cross(right, forward);

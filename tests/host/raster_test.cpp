@@ -172,7 +172,7 @@ TEST(Raster, ClosedBackFacesAreCulledOpenOnesKept) {
   job.view_projection = vp;
   for (bool cull : {true, false}) {
     job.cull_back_faces = cull;
-    for_each_fragment(job, 32, 32, [&](const Fragment&) { ++(cull ? drawn_culled : drawn_kept); });
+    for_each_fragment(job, 32, 32, nullptr, [&](int, const Fragment*, size_t n) { (cull ? drawn_culled : drawn_kept) += static_cast<int>(n); });
   }
   EXPECT_LT(drawn_culled * 1.8, drawn_kept) << "about half the fragments (the far side) are culled";
 }
