@@ -273,44 +273,49 @@ bool top_left(int64_t ax, int64_t ay, int64_t bx, int64_t by) {
   return (dy == 0 && dx > 0) || dy < 0;
 }
 
-// Turns one polygon (clip space) into setups, a fan of triangles.
-void emit(const Context& c, const Screen* sv, int n, uint32_t tri, bool clipped, bool cull, std::vector<Setup>& out) {
-  if (n < 3) return;
-  for (int k = 1; k + 1 < n; ++k) {
-    Screen v0 = sv[0], v1 = sv[k], v2 = sv[k + 1];
-    const int64_t area = (v1.x - v0.x) * (v2.y - v0.y) - (v1.y - v0.y) * (v2.x - v0.x);
-    if (area == 0) continue;
-    // Front faces (counter-clockwise in NDC) have area < 0 once y points down.
-    if (cull && area > 0) continue;
-    Setup s;
-    s.swapped = area < 0;
-    if (area < 0) std::swap(v1, v2);
-    const Screen* v[3] = {&v0, &v1, &v2};
-    int64_t minx = INT64_MAX, maxx = INT64_MIN, miny = INT64_MAX, maxy = INT64_MIN;
+// Appends the setup of the screen triangle (v0, va, vb) unless it is degenerate, culled
+// (cull: a back face) or covers no pixel centre. `clipped`: a piece of a clipped triangle,
+// whose vertices carry their barycentrics in the original; otherwise the vertices are the
+// original's own, in order.
+inline void emit_triangle(const Context& c, const Screen& v0, const Screen& va, const Screen& vb, uint32_t tri,
+                          bool clipped, bool cull, std::vector<Setup>& out) {
+  const int64_t area = (va.x - v0.x) * (vb.y - v0.y) - (va.y - v0.y) * (vb.x - v0.x);
+  if (area == 0) return;
+  // Front faces (counter-clockwise in NDC) have area < 0 once y points down.
+  if (cull && area > 0) return;
+  const bool swapped = area < 0;
+  const Screen& v1 = swapped ? vb : va;
+  const Screen& v2 = swapped ? va : vb;
+  const int64_t minx = std::min({v0.x, v1.x, v2.x}), maxx = std::max({v0.x, v1.x, v2.x});
+  const int64_t miny = std::min({v0.y, v1.y, v2.y}), maxy = std::max({v0.y, v1.y, v2.y});
+  // Pixel centres sit at (i + 0.5)·kSub.
+  const int bx0 = static_cast<int>(std::max<int64_t>(0, (minx - kSub / 2 + kSub - 1) >> kSubBits));
+  const int by0 = static_cast<int>(std::max<int64_t>(0, (miny - kSub / 2 + kSub - 1) >> kSubBits));
+  const int bx1 = static_cast<int>(std::min<int64_t>(c.width - 1, (maxx - kSub / 2) >> kSubBits));
+  const int by1 = static_cast<int>(std::min<int64_t>(c.height - 1, (maxy - kSub / 2) >> kSubBits));
+  if (bx0 > bx1 || by0 > by1) return;
+  Setup& s = out.emplace_back();
+  const Screen* v[3] = {&v0, &v1, &v2};
+  for (int i = 0; i < 3; ++i) {
+    s.x[i] = v[i]->x;
+    s.y[i] = v[i]->y;
+    s.key[i] = v[i]->key;
+    s.inv_w[i] = v[i]->inv_w;
+  }
+  if (clipped) {
     for (int i = 0; i < 3; ++i) {
-      s.x[i] = v[i]->x;
-      s.y[i] = v[i]->y;
-      s.key[i] = v[i]->key;
-      s.inv_w[i] = v[i]->inv_w;
       s.ob1[i] = v[i]->b1;
       s.ob2[i] = v[i]->b2;
-      minx = std::min(minx, s.x[i]);
-      maxx = std::max(maxx, s.x[i]);
-      miny = std::min(miny, s.y[i]);
-      maxy = std::max(maxy, s.y[i]);
     }
-    // Pixel centres sit at (i + 0.5)·kSub.
-    s.bx0 = static_cast<int>(std::max<int64_t>(0, (minx - kSub / 2 + kSub - 1) >> kSubBits));
-    s.by0 = static_cast<int>(std::max<int64_t>(0, (miny - kSub / 2 + kSub - 1) >> kSubBits));
-    s.bx1 = static_cast<int>(std::min<int64_t>(c.width - 1, (maxx - kSub / 2) >> kSubBits));
-    s.by1 = static_cast<int>(std::min<int64_t>(c.height - 1, (maxy - kSub / 2) >> kSubBits));
-    if (s.bx0 > s.bx1 || s.by0 > s.by1) continue;
-    s.triangle = tri;
-    s.clipped = clipped || k > 1;
-    const double area_d = static_cast<double>((s.x[1] - s.x[0]) * (s.y[2] - s.y[0]) - (s.y[1] - s.y[0]) * (s.x[2] - s.x[0]));
-    s.inv_area = static_cast<float>(1.0 / area_d);
-    out.push_back(s);
+  } else {  // the corners (0, 0), (1, 0), (0, 1), vertices 1 and 2 exchanged if swapped
+    s.ob1[0] = 0.0f, s.ob1[1] = swapped ? 0.0f : 1.0f, s.ob1[2] = swapped ? 1.0f : 0.0f;
+    s.ob2[0] = 0.0f, s.ob2[1] = swapped ? 1.0f : 0.0f, s.ob2[2] = swapped ? 0.0f : 1.0f;
   }
+  s.triangle = tri;
+  s.clipped = clipped;
+  s.swapped = swapped;
+  s.inv_area = static_cast<float>(1.0 / static_cast<double>(swapped ? -area : area));
+  s.bx0 = bx0, s.by0 = by0, s.bx1 = bx1, s.by1 = by1;
 }
 
 void setup_triangle(const Context& c, uint32_t tri, std::vector<Setup>& out) {
@@ -322,11 +327,7 @@ void setup_triangle(const Context& c, uint32_t tri, std::vector<Setup>& out) {
   if ((c0 | c1 | c2) & kNonFinite) return;
   const bool cull = c.job.cull_back_faces && g.objects[g.triangle_object[tri]].closed;
   if (!((c0 | c1 | c2) & kOutsideGuard)) {
-    Screen sv[3] = {c.screen[idx[0]], c.screen[idx[1]], c.screen[idx[2]]};
-    sv[0].b1 = 0, sv[0].b2 = 0;
-    sv[1].b1 = 1, sv[1].b2 = 0;
-    sv[2].b1 = 0, sv[2].b2 = 1;
-    emit(c, sv, 3, tri, false, cull, out);
+    emit_triangle(c, c.screen[idx[0]], c.screen[idx[1]], c.screen[idx[2]], tri, false, cull, out);
     return;
   }
   ClipVertex a[12], b[12];
@@ -343,7 +344,8 @@ void setup_triangle(const Context& c, uint32_t tri, std::vector<Setup>& out) {
   n = clip_plane(b, n, a, [](const glm::dvec4& p) { return kGuard * p.w + p.y; });
   Screen sv[12];
   for (int k = 0; k < n; ++k) sv[k] = to_screen(c, a[k].clip, a[k].b1, a[k].b2);
-  emit(c, sv, n, tri, true, cull, out);
+  // The clipped polygon as a fan of triangles.
+  for (int k = 1; k + 1 < n; ++k) emit_triangle(c, sv[0], sv[k], sv[k + 1], tri, true, cull, out);
 }
 
 // Rasterizes setup s inside the pixel rectangle [x0,x1]×[y0,y1]; frag(x, y, key, λ1, λ2).
