@@ -4,6 +4,7 @@
 
 #include <glm/mat4x4.hpp>
 
+#include "driver/error.h"
 #include "host/shade/renderer.h"
 
 namespace phosphor::shade {
@@ -175,6 +176,100 @@ TEST(Raster, ClosedBackFacesAreCulledOpenOnesKept) {
     for_each_fragment(job, 32, 32, nullptr, [&](int, const Fragment*, size_t n) { (cull ? drawn_culled : drawn_kept) += static_cast<int>(n); });
   }
   EXPECT_LT(drawn_culled * 1.8, drawn_kept) << "about half the fragments (the far side) are culled";
+}
+
+// Every fragment of the job, tile by tile, with their tiles.
+std::vector<std::pair<int, Fragment>> fragments_of(const RasterJob& job, int w, int h, const VisibilityBuffer* nearer_than) {
+  std::vector<std::vector<Fragment>> per_tile(tile_count(w, h));
+  std::vector<int> visits(per_tile.size(), 0);
+  for_each_fragment(job, w, h, nearer_than, [&](int tile, const Fragment* f, size_t n) {
+    ++visits[tile];
+    per_tile[tile].assign(f, f + n);
+  });
+  std::vector<std::pair<int, Fragment>> all;
+  for (size_t t = 0; t < per_tile.size(); ++t) {
+    EXPECT_LE(visits[t], 1) << "tile " << t << " is visited once";
+    EXPECT_EQ(visits[t] == 1, !per_tile[t].empty()) << "tile " << t << ": visited only with fragments";
+    for (const Fragment& f : per_tile[t]) all.push_back({static_cast<int>(t), f});
+  }
+  return all;
+}
+
+TEST(Raster, DepthTestedFragmentsAreTheOnesInFrontOfTheBuffer) {
+  // A sphere half sunk into a wall: its fragments nearer than the wall's depth are exactly
+  // the unfiltered fragments that pass that test, in the same order and bit for bit.
+  Scene s;
+  s.camera.eye = {0.3, 0.2, 3};
+  s.camera.target = {0, 0, 0};
+  const int w = 150, h = 110;
+  const glm::dmat4 vp = view_projection(s.camera, w, h);
+  const Geometry wall = geometry_of({tessellate(Plane{{0, 0, 0}, {0, 0, 1}, 3.0, 0})});
+  const VisibilityBuffer opaque = draw(wall, w, h, 2, false, Projection::kPerspective, vp);
+  const Geometry g = geometry_of({tessellate(Sphere{{0, 0, 0}, 0.8, 0, 800})});
+  const std::vector<uint32_t> tris = all_triangles(g);
+  RasterJob job;
+  job.geometry = &g;
+  job.triangles = &tris;
+  job.view_projection = vp;
+  job.threads = 2;
+  const auto all = fragments_of(job, w, h, nullptr);
+  const auto tested = fragments_of(job, w, h, &opaque);
+  std::vector<std::pair<int, Fragment>> expected;
+  const int tiles_x = (w + kTileSize - 1) / kTileSize;
+  for (const auto& [tile, f] : all) {
+    EXPECT_EQ(tile, (f.y / kTileSize) * tiles_x + f.x / kTileSize);
+    if (f.key > opaque.depth[opaque.index(f.x, f.y)]) expected.push_back({tile, f});
+  }
+  ASSERT_GT(expected.size(), 1000u);
+  ASSERT_LT(expected.size() * 1.5, all.size()) << "the wall hides the sphere's back half";
+  ASSERT_EQ(tested.size(), expected.size());
+  for (size_t i = 0; i < tested.size(); ++i) {
+    const Fragment &a = tested[i].second, &b = expected[i].second;
+    ASSERT_EQ(tested[i].first, expected[i].first);
+    ASSERT_TRUE(a.x == b.x && a.y == b.y && a.triangle == b.triangle) << "fragment " << i;
+    ASSERT_TRUE(a.key == b.key && a.b1 == b.b1 && a.b2 == b.b2) << "fragment " << i;
+  }
+  VisibilityBuffer smaller;
+  smaller.reset(w - 1, h);
+  EXPECT_THROW(fragments_of(job, w, h, &smaller), Error) << "a depth buffer of another size";
+}
+
+TEST(Raster, ReusedVerticesGiveTheSameBufferAndAreRedoneForAnotherView) {
+  // Reuse asked for with a matching transform skips it; with another view or size the
+  // scratch's vertices are stale and must be transformed again, as if reuse were not asked.
+  Scene s = default_scene();
+  const Geometry g = build_geometry(s);
+  const std::vector<uint32_t> tris = all_triangles(g);
+  RasterScratch scratch;
+  RasterJob job;
+  job.geometry = &g;
+  job.triangles = &tris;
+  job.threads = 2;
+  job.cull_back_faces = true;
+  job.scratch = &scratch;
+  auto frame = [&](const glm::dmat4& vp, int w, int h, bool reuse) {
+    job.view_projection = vp;
+    job.reuse_vertices = reuse;
+    VisibilityBuffer vb;
+    vb.reset(w, h);
+    rasterize(job, vb);
+    return vb;
+  };
+  Camera moved = s.camera;
+  moved.eye += glm::dvec3{0.4, -0.2, 0.3};
+  const glm::dmat4 vp = view_projection(s.camera, 120, 90), vp_moved = view_projection(moved, 120, 90);
+  const VisibilityBuffer first = frame(vp, 120, 90, false);
+  const VisibilityBuffer again = frame(vp, 120, 90, true);
+  EXPECT_EQ(first.depth, again.depth);
+  EXPECT_EQ(first.triangle, again.triangle);
+  const VisibilityBuffer fresh_moved = draw(g, 120, 90, 1, true, Projection::kPerspective, vp_moved);
+  const VisibilityBuffer reused_moved = frame(vp_moved, 120, 90, true);
+  ASSERT_NE(fresh_moved.depth, first.depth);
+  EXPECT_EQ(reused_moved.depth, fresh_moved.depth) << "another view: transformed again";
+  EXPECT_EQ(reused_moved.triangle, fresh_moved.triangle);
+  const VisibilityBuffer fresh_wide = draw(g, 160, 90, 1, true, Projection::kPerspective, vp_moved);
+  const VisibilityBuffer reused_wide = frame(vp_moved, 160, 90, true);  // the same matrix at another frame size
+  EXPECT_EQ(reused_wide.depth, fresh_wide.depth) << "another size: transformed again";
 }
 
 TEST(Raster, TrianglesThroughTheEyePlaneAreClipped) {
