@@ -25,6 +25,13 @@ std::vector<uint32_t> all_triangles(const Geometry& g) {
   return t;
 }
 
+VisibilityBuffer draw(const RasterJob& job, int w, int h) {
+  VisibilityBuffer vb;
+  vb.reset(w, h);
+  rasterize(job, vb);
+  return vb;
+}
+
 VisibilityBuffer draw(const Geometry& g, int w, int h, int threads = 1, bool cull = false,
                       Projection proj = Projection::kOrthographic, glm::dmat4 vp = glm::dmat4(1.0), bool simd = true) {
   const std::vector<uint32_t> tris = all_triangles(g);
@@ -36,10 +43,7 @@ VisibilityBuffer draw(const Geometry& g, int w, int h, int threads = 1, bool cul
   job.threads = threads;
   job.cull_back_faces = cull;
   job.simd = simd;
-  VisibilityBuffer vb;
-  vb.reset(w, h);
-  rasterize(job, vb);
-  return vb;
+  return draw(job, w, h);
 }
 
 TEST(Raster, NearerSurfaceWinsRegardlessOfDrawOrder) {
@@ -250,10 +254,7 @@ TEST(Raster, ReusedVerticesGiveTheSameBufferAndAreRedoneForAnotherView) {
   auto frame = [&](const glm::dmat4& vp, int w, int h, bool reuse) {
     job.view_projection = vp;
     job.reuse_vertices = reuse;
-    VisibilityBuffer vb;
-    vb.reset(w, h);
-    rasterize(job, vb);
-    return vb;
+    return draw(job, w, h);
   };
   Camera moved = s.camera;
   moved.eye += glm::dvec3{0.4, -0.2, 0.3};
