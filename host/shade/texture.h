@@ -53,11 +53,10 @@ PHOSPHOR_LANES_INLINE Axis axis_texels(simd::V x, int n) {
   const simd::V c0 = simd::vfloor(c);
   Axis a;
   a.weight = c - c0;
-  for (int i = 0; i < simd::kLanes; ++i) {
-    const int lo = static_cast<int>(c0[i]);
-    a.lo[i] = lo >= 0 ? lo : n - 1;
-    a.hi[i] = a.lo[i] + 1 < n ? a.lo[i] + 1 : 0;
-  }
+  // Wrapped in lanes, then converted (exact: small integers).
+  const simd::V lo = simd::select(c0 >= 0.0, c0, simd::splat(n - 1.0));
+  const simd::V hi = simd::select(lo + 1.0 < n, lo + 1.0, simd::splat(0.0));
+  for (int i = 0; i < simd::kLanes; ++i) a.lo[i] = static_cast<int>(lo[i]), a.hi[i] = static_cast<int>(hi[i]);
   return a;
 }
 
@@ -143,13 +142,9 @@ PHOSPHOR_LANES_INLINE void bump_normal(simd::V n[3], const simd::V pu[3], const 
   for (int k = 0; k < 3; ++k) n[k] = simd::select(perturbed, np[k] / len, n[k]);
 }
 
-// Wrapped bilinear lookup at kLanes texture coordinates (u, v) (one repeat = [0, 1)) of
-// channels [first, first + count): out[k] gets channel first + k. Written as nested
-// a + f·(b − a) so a constant texture returns its value exactly. Any u, v is safe (NaN
-// and infinities wrap to 0).
-PHOSPHOR_LANES_INLINE void sample(const Texture& t, simd::V u, simd::V v, int first, int count, simd::V* out) {
-  const texture_detail::Axis x = texture_detail::axis_texels(u, t.width);
-  const texture_detail::Axis y = texture_detail::axis_texels(v, t.height);
+namespace texture_detail {
+// Bilinear lookup between the texels axis_texels() chose along x and y.
+PHOSPHOR_LANES_INLINE void lookup(const Texture& t, const Axis& x, const Axis& y, int first, int count, simd::V* out) {
   const size_t ch = static_cast<size_t>(t.channels);
   const float* texels = t.texels.data();
   for (int k = 0; k < count; ++k) {
@@ -166,15 +161,28 @@ PHOSPHOR_LANES_INLINE void sample(const Texture& t, simd::V u, simd::V v, int fi
     out[k] = top + y.weight * (bottom - top);
   }
 }
+}  // namespace texture_detail
 
-// dB/du and dB/dv of channel 0 at kLanes points by central differences one texel apart.
+// Wrapped bilinear lookup at kLanes texture coordinates (u, v) (one repeat = [0, 1)) of
+// channels [first, first + count): out[k] gets channel first + k. Written as nested
+// a + f·(b − a) so a constant texture returns its value exactly. Any u, v is safe (NaN
+// and infinities wrap to 0).
+PHOSPHOR_LANES_INLINE void sample(const Texture& t, simd::V u, simd::V v, int first, int count, simd::V* out) {
+  texture_detail::lookup(t, texture_detail::axis_texels(u, t.width), texture_detail::axis_texels(v, t.height), first, count, out);
+}
+
+// dB/du and dB/dv of channel 0 at kLanes points by central differences one texel apart
+// (the four samples share their unshifted axes).
 PHOSPHOR_LANES_INLINE void gradient(const Texture& t, simd::V u, simd::V v, simd::V out[2]) {
+  using texture_detail::axis_texels;
+  using texture_detail::lookup;
   const double du = 1.0 / t.width, dv = 1.0 / t.height;
+  const texture_detail::Axis x = axis_texels(u, t.width), y = axis_texels(v, t.height);
   simd::V right, left, down, up;
-  sample(t, u + du, v, 0, 1, &right);
-  sample(t, u - du, v, 0, 1, &left);
-  sample(t, u, v + dv, 0, 1, &down);
-  sample(t, u, v - dv, 0, 1, &up);
+  lookup(t, axis_texels(u + du, t.width), y, 0, 1, &right);
+  lookup(t, axis_texels(u - du, t.width), y, 0, 1, &left);
+  lookup(t, x, axis_texels(v + dv, t.height), 0, 1, &down);
+  lookup(t, x, axis_texels(v - dv, t.height), 0, 1, &up);
   out[0] = (right - left) / (2 * du);
   out[1] = (down - up) / (2 * dv);
 }
