@@ -134,13 +134,20 @@ PHOSPHOR_LANES_INLINE void light_loop(const Prepared& sc, const SurfaceBatch& b,
   const PreparedMaterial& m = *b.material;
   V diffuse[kCh], specular[kCh];
   for (int c = 0; c < kCh; ++c) diffuse[c] = specular[c] = simd::splat(0.0);
+  const M none = simd::splat(0.0) != 0.0;
+  const M in_use = simd::lane_index() < static_cast<double>(b.count);  // lanes [0, count)
   for (const PreparedLight& light : sc.lights) {
     V ld[kCh], ls[kCh];
     for (int c = 0; c < kCh; ++c) ld[c] = ls[c] = simd::splat(0.0);
-    M per_sample{};  // lanes that test every sample against the shadow polyhedra
+    // Lanes that test every sample against the shadow polyhedra. Whole-vector values where
+    // the light decides for all lanes: lane-by-lane stores read back as one vector stall
+    // the load (no store forwarding), and this runs per light and batch.
+    M per_sample = none;
     if constexpr (kShadows) {
-      for (int i = 0; i < b.count; ++i) {
-        per_sample[i] = (light.per_sample_test || (light.pattern && !light.pattern->covers(b.object[i]))) ? -1 : 0;
+      if (light.per_sample_test) {
+        per_sample = in_use;
+      } else if (light.pattern) {
+        for (int i = 0; i < b.count; ++i) per_sample[i] = light.pattern->covers(b.object[i]) ? 0 : -1;
       }
     }
     const std::vector<LightSample>& samples = *light.samples;
@@ -157,11 +164,15 @@ PHOSPHOR_LANES_INLINE void light_loop(const Prepared& sc, const SurfaceBatch& b,
         const V dx = smp.position.x - b.px, dy = smp.position.y - b.py, dz = smp.position.z - b.pz;
         const V d2 = dx * dx + dy * dy + dz * dz;
         const V d = simd::vsqrt(d2);
-        lx = dx / d;
-        ly = dy / d;
-        lz = dz / d;
+        // One division for 1/d and 1/(d + d0): where d² > 1e-200 (the other lanes are redone
+        // below), d·(d + d0) lies in (1e-200, 1e43) (coordinates within ±1e12, d0 ≤ 1e30).
         const V den = d + smp.d0;
-        falloff = 1.0 / simd::select(den > 1e-300, den, simd::splat(1e-300));
+        const V inverse = 1.0 / (d * den);
+        const V inv_d = den * inverse;
+        lx = dx * inv_d;
+        ly = dy * inv_d;
+        lz = dz * inv_d;
+        falloff = d * inverse;
         const M tiny = ~(d2 > 1e-200);
         if (simd::any(tiny)) {  // a point (almost) on the light: incidence() rescales first
           for (int i = 0; i < simd::kLanes; ++i) {
@@ -202,9 +213,9 @@ PHOSPHOR_LANES_INLINE void light_loop(const Prepared& sc, const SurfaceBatch& b,
     }
     if constexpr (kShadows) {
       if (light.map || light.pattern) {
-        M adds{};  // visibility only where this light adds something (0·V = 0 either way)
+        M adds = none;  // visibility only where this light adds something (0·V = 0 either way)
         for (int c = 0; c < kCh; ++c) adds |= (ld[c] != 0.0) | (ls[c] != 0.0);
-        for (int i = b.count; i < simd::kLanes; ++i) adds[i] = 0;
+        adds &= in_use;
         V vis = simd::splat(1.0);
         if (light.map) {
           if (simd::any(adds)) vis = light.map->visibility({b.px, b.py, b.pz}, b.face, adds);

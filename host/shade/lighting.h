@@ -38,8 +38,10 @@ inline double attenuation(double d, double d0) {
   return 1.0 / (den > 1e-300 ? den : 1e-300);
 }
 
-// cosⁿφ for unit vectors R and V, relative error ~1e-15 for every n in [0, 1e6]:
-// 1 − cos φ = |R − V|²/2 has no cancellation, and cosⁿφ = exp(n·log(1 − (1 − cos φ))).
+// cosⁿφ for unit vectors R and V, relative error below 1e-12 for every n in [0, 1e6]
+// (measured worst 2.6e-13: log(1 − x) and exp are good to ~4e-16, and n·log(1 − x) is at
+// most 745 in magnitude where the result is a double): 1 − cos φ = |R − V|²/2 has no
+// cancellation, and cosⁿφ = exp(n·log(1 − (1 − cos φ))).
 // Zero when cos φ ≤ 0; exactly 1 for n = 0 (the naive pow(0, 0) path is avoided). The
 // same lane code (simd_math.h) as the shading kernel.
 double cos_power(const glm::dvec3& r, const glm::dvec3& v, double n);

@@ -32,6 +32,12 @@ PHOSPHOR_LANES_INLINE V splat(double x) { return V{} + x; }
 PHOSPHOR_LANES_INLINE V select(M m, V a, V b) { return m ? a : b; }
 PHOSPHOR_LANES_INLINE V vmin(V a, V b) { return a < b ? a : b; }
 PHOSPHOR_LANES_INLINE V vmax(V a, V b) { return a > b ? a : b; }
+// {0, 1, …, kLanes − 1}: lane masks by index without lane-by-lane stores.
+PHOSPHOR_LANES_INLINE V lane_index() {
+  V r;
+  for (int i = 0; i < kLanes; ++i) r[i] = i;
+  return r;
+}
 PHOSPHOR_LANES_INLINE bool any(M m) {
   // Halves first: one vector OR, then two scalars (not four lane extractions).
   typedef int64_t Half __attribute__((vector_size(kLaneBytes / 2)));
@@ -51,11 +57,17 @@ PHOSPHOR_LANES_INLINE V vsqrt(V a) {
   return r;
 }
 
-// Rounded down per lane (exact; one instruction per register where the set has one).
+// Rounded down per lane, exactly as floor(): |a| rounded to an integer by adding and
+// removing 2⁵² (exact below 2⁵²; larger magnitudes are integers already), a's sign put back
+// (so floor(−0) = −0), and one less where that rounded up. Whole-register arithmetic: a
+// per-lane floor extracts and reinserts every lane (the baseline set has no such instruction).
 PHOSPHOR_LANES_INLINE V vfloor(V a) {
-  V r;
-  for (int i = 0; i < kLanes; ++i) r[i] = __builtin_floor(a[i]);
-  return r;
+  constexpr double kTwo52 = 4503599627370496.0;
+  const M sign = M{} + INT64_MIN;  // the sign bit (splat(−0.0) would give +0: 0 + −0 = +0)
+  const V magnitude = (V)((M)a & ~sign);
+  const V rounded = (V)((M)((magnitude + kTwo52) - kTwo52) | ((M)a & sign));
+  const V down = (V)((M)(rounded > a) & (M)splat(1.0));
+  return select(magnitude < kTwo52, rounded - down, a);  // NaN fails the test and is passed through
 }
 
 // 3-vectors of lanes (x, y, z), in the order glm evaluates them, so lane results equal
@@ -74,21 +86,16 @@ inline constexpr double kShifter = 6755399441055744.0;        // 1.5·2⁵²: x 
 inline constexpr double kTwo52 = 4503599627370496.0;           // 2⁵²: small integers live in its low mantissa bits
 inline constexpr double kExponentBias = kTwo52 + 1023.0;
 
-struct Coefficients {
-  double exp[14];    // 1/j!, j = 0..13
-  double atanh[12];  // 1/(2j + 1), j = 0..11
-};
-constexpr Coefficients make_coefficients() {
-  Coefficients c{};
-  double f = 1.0;
-  for (int j = 0; j < 14; ++j) {
-    if (j > 0) f /= j;
-    c.exp[j] = f;
-  }
-  for (int j = 0; j < 12; ++j) c.atanh[j] = 1.0 / (2 * j + 1);
-  return c;
-}
-inline constexpr Coefficients kC = make_coefficients();
+// 1/j! for j = 2..12: eʳ = 1 + r + r²·Q(r), Q of degree 10 (Taylor; |r| ≤ ln2/2 leaves
+// r¹³/13! ≤ 1.7e-16 relative).
+inline constexpr double kExpQ[11] = {
+    1.0 / 2, 1.0 / 6, 1.0 / 24, 1.0 / 120, 1.0 / 720, 1.0 / 5040, 1.0 / 40320, 1.0 / 362880,
+    1.0 / 3628800, 1.0 / 39916800, 1.0 / 479001600};
+// log m = 2s + s·R(s²) for s = (m − 1)/(m + 1), |s| ≤ 0.1716: fdlibm's (e_log.c) minimax
+// R(z) = Lg₁z + … + Lg₇z⁷, error ≤ 2^−58.45 (the Taylor series of 2·atanh needs 10 terms).
+inline constexpr double kLogR[7] = {6.666666666666735130e-01, 3.999999999940941908e-01, 2.857142874366239149e-01,
+                                    2.222219843214978396e-01, 1.818357216161805012e-01, 1.531383769920937332e-01,
+                                    1.479819860511658591e-01};
 inline constexpr double kAsinP[6] = {1.66666666666666657415e-01, -3.25565818622400915405e-01, 2.01212532134862925881e-01,
                                      -4.00555345006794114027e-02, 7.91534994289814532176e-04, 3.47933107596021167570e-05};
 inline constexpr double kAsinQ[4] = {-2.40339491173441421878e+00, 2.02094576023350569471e+00, -6.88283971605453293030e-01,
@@ -110,9 +117,15 @@ PHOSPHOR_LANES_INLINE V exp_nonpositive(V e) {
   using namespace detail;
   const V t = e * (1.0 / std::numbers::ln2) + kShifter;
   const V k = t - kShifter;
-  const V r = (e - k * kLn2Hi) - k * kLn2Lo;  // |r| ≤ ln2/2: Taylor to r¹³ is below 2.3e-16
-  V p = splat(kC.exp[13]);
-  for (int j = 12; j >= 0; --j) p = p * r + kC.exp[j];
+  const V r = (e - k * kLn2Hi) - k * kLn2Lo;  // |r| ≤ ln2/2
+  // Estrin's scheme: the products of r², r⁴, r⁸ run beside the pairs instead of a chain of
+  // 12 dependent multiply-adds (its latency, not its count, bounded the light loop).
+  const V r2 = r * r, r4 = r2 * r2, r8 = r4 * r4;
+  const V q01 = (kExpQ[0] + kExpQ[1] * r) + r2 * (kExpQ[2] + kExpQ[3] * r);
+  const V q23 = (kExpQ[4] + kExpQ[5] * r) + r2 * (kExpQ[6] + kExpQ[7] * r);
+  const V q45 = (kExpQ[8] + kExpQ[9] * r) + r2 * kExpQ[10];
+  const V q = (q01 + r4 * q23) + r8 * q45;
+  const V p = 1.0 + (r + r2 * q);
   // 2ᵏ in two normal factors (k ≥ −1075): k₁ = rint(k/2), k₂ = k − k₁, each ≥ −538. The
   // biased exponents are formed in the low mantissa bits of 2⁵² + 1023 + kᵢ.
   const V k1 = (k * 0.5 + kShifter) - kShifter, k2 = k - k1;
@@ -126,7 +139,9 @@ PHOSPHOR_LANES_INLINE V exp_nonpositive(V e) {
 PHOSPHOR_LANES_INLINE V log_one_minus(V x) {
   using namespace detail;
   const V u = 1.0 - x;
-  const V correction = (-x - (u - 1.0)) / u;
+  // The rounding of 1 − x, added back to first order. (Dividing it by u as log1p does
+  // changes the result by at most |correction|·x/u ≤ 2⁻⁵⁴·x relative: nothing.)
+  const V correction = -x - (u - 1.0);
   const M bits = (M)u;
   // u ≥ 2⁻⁵³ is normal and positive: its biased exponent, as a double, through 2⁵².
   V k = (V)(((U)bits >> 52) | (U)splat(kTwo52)) - kExponentBias;
@@ -136,11 +151,10 @@ PHOSPHOR_LANES_INLINE V log_one_minus(V x) {
   k = select(big, k + 1.0, k);
   const V f = m - 1.0;           // exact
   const V s = f / (2.0 + f);     // log m = 2·atanh(s), |s| ≤ 0.1716
-  const V z = s * s;
-  V p = splat(kC.atanh[11]);
-  for (int j = 10; j >= 1; --j) p = p * z + kC.atanh[j];
-  p = p * z;
-  const V log_m = 2.0 * (s + s * p);
+  const V z = s * s, z2 = z * z, z4 = z2 * z2;  // Estrin's scheme, as in exp_nonpositive()
+  const V r = z * (((kLogR[0] + kLogR[1] * z) + z2 * (kLogR[2] + kLogR[3] * z)) +
+                   z4 * ((kLogR[4] + kLogR[5] * z) + z2 * kLogR[6]));
+  const V log_m = 2.0 * s + s * r;
   return k * kLn2Hi + (log_m + (k * kLn2Lo + correction));
 }
 
@@ -208,16 +222,20 @@ PHOSPHOR_LANES_INLINE V cos_power(V x, double n) {
   return select(representable, exp_nonpositive(vmax(e, splat(-745.0))), splat(0.0));
 }
 
-// The unpolarised Fresnel reflectance of a dielectric of index `ior` seen from air.
+// The unpolarised Fresnel reflectance of a dielectric of index `ior` seen from air:
+// ½(r_s² + r_p²) with r_s = (c − η·c_t)/(c + η·c_t), r_p = (c_t − η·c)/(c_t + η·c), over
+// the common denominator (one division instead of two, and 1/η² once per call).
 PHOSPHOR_LANES_INLINE V fresnel_dielectric(V c, double ior) {
   c = vmin(vmax(c, splat(0.0)), splat(1.0));
-  const V sin_t2 = (1.0 - c * c) / (ior * ior);
+  const V sin_t2 = (1.0 - c * c) * (1.0 / (ior * ior));
   const M total = sin_t2 >= 1.0;
   const V ct = vsqrt(vmax(1.0 - sin_t2, splat(0.0)));
-  const V rs = (c - ior * ct) / (c + ior * ct);
-  const V rp = (ct - ior * c) / (ct + ior * c);
-  const V f = 0.5 * (rs * rs + rp * rp);
-  const M finite = (f - f) == 0.0;  // NaN and ±inf give NaN; c = 0 and ct = 0 cannot both hold for ior ≥ 1
+  const V s_num = c - ior * ct, s_den = c + ior * ct;
+  const V p_num = ct - ior * c, p_den = ct + ior * c;
+  const V s_den2 = s_den * s_den, p_den2 = p_den * p_den;
+  // At c = 0 both numerators square to their denominators, so f is exactly 1.
+  const V f = 0.5 * (((s_num * s_num) * p_den2 + (p_num * p_num) * s_den2) / (s_den2 * p_den2));
+  const M finite = (f - f) == 0.0;  // NaN and ±inf give NaN; c = 0 and ct = 0 cannot both hold for ior > 1
   return select(total | ~finite, splat(1.0), f);
 }
 

@@ -3,10 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
+#include <limits>
 #include <numbers>
+#include <vector>
 
 // The lane functions take vectors by value; every call here is inlined.
 #pragma GCC diagnostic ignored "-Wpsabi"
@@ -165,10 +169,43 @@ TEST(SimdMath, ExpOfNonPositiveMatchesLibm) {
   EXPECT_GT(exp_nonpositive(splat(-745.0))[0], 0.0) << "the smallest subnormal, not 0";
 }
 
+TEST(SimdMath, FloorMatchesLibmBitForBit) {
+  const double big = 0x1p52, inf = std::numeric_limits<double>::infinity();
+  std::vector<double> xs = {0.0, -0.0, 0.3, -0.3, 0.5, -0.5, 1.0, -1.0, 1.5, -1.5, 2.5, -2.5, 0.99999999999999989,
+                            -0.99999999999999989, 1e-310, -1e-310, 0x1p51 + 0.5, -0x1p51 - 0.5, big - 0.5, -big + 0.5,
+                            big, -big, big + 1, 1e300, -1e300, inf, -inf};
+  for (int i = -2000; i <= 2000; ++i) xs.push_back(i * 0.37 + 1e-3 * (i % 7));
+  for (double x : xs) {
+    V lanes;  // not splat(x), which adds x to +0 (and so turns −0 into +0)
+    for (int l = 0; l < kLanes; ++l) lanes[l] = x;
+    const double got = vfloor(lanes)[kLanes - 1], ref = std::floor(x);
+    EXPECT_EQ(std::bit_cast<uint64_t>(got), std::bit_cast<uint64_t>(ref)) << x;
+  }
+  EXPECT_TRUE(std::isnan(vfloor(splat(std::numeric_limits<double>::quiet_NaN()))[0]));
+  const V mixed{-0.25, 3.75, -7.0, 1e20};
+  const V got = vfloor(mixed);
+  for (int l = 0; l < kLanes; ++l) EXPECT_EQ(got[l], std::floor(mixed[l])) << "lane " << l;
+}
+
 TEST(SimdMath, FresnelAtNormalAndGrazingIncidence) {
   EXPECT_NEAR(fresnel_dielectric(splat(1.0), 1.5)[0], 0.04, 1e-15);
   EXPECT_EQ(fresnel_dielectric(splat(0.0), 1.5)[0], 1.0);
   EXPECT_NEAR(fresnel_dielectric(splat(0.3), 1.0)[0], 0.0, 1e-30) << "no interface";
+  // The common-denominator form against the textbook ½(r_s² + r_p²).
+  double worst = 0;
+  for (double ior : {1.0, 1.2, 1.5, 2.2, 4.0, 10.0}) {
+    for_lanes(0.0, 1.0, 4001, [&](V c) {
+      const V got = fresnel_dielectric(c, ior);
+      for (int l = 0; l < kLanes; ++l) {
+        const double ct = std::sqrt(1 - (1 - c[l] * c[l]) / (ior * ior));
+        const double rs = (c[l] - ior * ct) / (c[l] + ior * ct), rp = (ct - ior * c[l]) / (ct + ior * c[l]);
+        const double ref = c[l] == 0 ? 1.0 : 0.5 * (rs * rs + rp * rp);
+        worst = std::max(worst, std::abs(got[l] - ref));
+        EXPECT_TRUE(got[l] >= 0 && got[l] <= 1) << c[l] << " " << ior;
+      }
+    });
+  }
+  EXPECT_LE(worst, 1e-14);
 }
 
 }  // namespace
