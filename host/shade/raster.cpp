@@ -519,6 +519,22 @@ bool cpu_has_avx2() {
   return yes;
 }
 
+// Vertices [lo, hi) of c's geometry into clip space, their outcodes and (in front of the eye)
+// screen positions. Built twice, for the baseline and for AVX2: with no contraction and no
+// reassociation both perform the same IEEE operations, so they give the same bits.
+[[gnu::always_inline]] inline void transform_vertices(Context& c, size_t lo, size_t hi) {
+  const Geometry& g = *c.job.geometry;
+  for (size_t i = lo; i < hi; ++i) {
+    c.clip[i] = c.job.view_projection * glm::dvec4(g.positions[i], 1.0);
+    c.code[i] = outcode(c.clip[i]);
+    if (c.clip[i].w > 0) c.screen[i] = to_screen(c, c.clip[i], 0.0, 0.0);
+  }
+}
+__attribute__((target("avx2"))) void transform_vertices_avx2(Context& c, size_t lo, size_t hi) {
+  transform_vertices(c, lo, hi);
+}
+void transform_vertices_baseline(Context& c, size_t lo, size_t hi) { transform_vertices(c, lo, hi); }
+
 // Transforms every vertex (unless `transformed`: c's vertex arrays hold them already) and
 // sets up the job's triangles into `setups`, `threads` slices in order.
 void setup_all(Context& c, bool transformed, std::vector<std::vector<Setup>>& setups) {
@@ -528,14 +544,12 @@ void setup_all(Context& c, bool transformed, std::vector<std::vector<Setup>>& se
   c.screen.resize(g.positions.size());
   c.code.resize(g.positions.size());
   const int vchunks = static_cast<int>(std::min<size_t>(threads, std::max<size_t>(1, g.positions.size() / 4096 + 1)));
+  const bool simd = c.job.simd && cpu_has_avx2();
   if (!transformed) parallel_for(vchunks, threads, [&](int k) {
     const size_t n = g.positions.size();
     const size_t lo = n * k / vchunks, hi = n * (k + 1) / vchunks;
-    for (size_t i = lo; i < hi; ++i) {
-      c.clip[i] = c.job.view_projection * glm::dvec4(g.positions[i], 1.0);
-      c.code[i] = outcode(c.clip[i]);
-      if (c.clip[i].w > 0) c.screen[i] = to_screen(c, c.clip[i], 0.0, 0.0);
-    }
+    if (simd) transform_vertices_avx2(c, lo, hi);
+    else transform_vertices_baseline(c, lo, hi);
   });
   const std::vector<uint32_t>& tris = *c.job.triangles;
   const int slices = static_cast<int>(std::min<size_t>(threads, std::max<size_t>(1, tris.size() / 2048 + 1)));

@@ -112,7 +112,7 @@ constexpr uint32_t kOwnPixel = 0xffffffffu;  // I_b is what the pixel holds so f
 
 // Working memory of the transparent pass, kept by the Renderer across frames.
 struct TransparentScratch {
-  std::vector<std::pair<double, uint32_t>> order;           // depth-sort keys
+  std::vector<std::pair<double, uint32_t>> order;           // depth-sort keys and list positions
   std::vector<uint32_t> sorted;                             // triangles, farthest first
   std::vector<std::vector<TransparentFragment>> per_tile;  // each tile's fragments in blend order
   std::vector<size_t> tile_start;                           // per tile: its first fragment's number, plus the end
@@ -431,21 +431,34 @@ void Renderer::render_into(Frame<float>& frame, int width, int height, const Ren
   // Transparency.
   if ((active & kTransparency) != 0) {
     const auto t = Clock::now();
-    // Depth sort: farthest first, by the triangle's farthest vertex from the eye.
+    // Depth sort: farthest first by the sum of the squared distances of the triangle's
+    // vertices from the eye, ties in list order. That is a total order, so each thread
+    // sorts a run of the list and the runs are merged into the one result.
     TransparentScratch& ts = c.transparent_pass;
-    ts.order.clear();
-    for (uint32_t tri : c.transparent) {
-      double d = 0;
-      for (int k = 0; k < 3; ++k) {
-        const glm::dvec3 q = g.positions[g.indices[3 * static_cast<size_t>(tri) + k]] - scene_.camera.eye;
-        d += glm::dot(q, q);
+    const std::vector<uint32_t>& list = c.transparent;
+    ts.order.resize(list.size());
+    const int runs = static_cast<int>(std::min<size_t>(threads, list.size() / 2048 + 1));
+    auto run_start = [&](int r) { return ts.order.begin() + static_cast<ptrdiff_t>(list.size() * r / runs); };
+    auto farther = [](const std::pair<double, uint32_t>& a, const std::pair<double, uint32_t>& b) {
+      return a.first > b.first || (a.first == b.first && a.second < b.second);
+    };
+    parallel_for(runs, threads, [&](int r) {
+      for (auto o = run_start(r); o != run_start(r + 1); ++o) {
+        const uint32_t k = static_cast<uint32_t>(o - ts.order.begin());
+        const size_t tri = list[k];
+        double d = 0;
+        for (int v = 0; v < 3; ++v) {
+          const glm::dvec3 q = g.positions[g.indices[3 * tri + v]] - scene_.camera.eye;
+          d += glm::dot(q, q);
+        }
+        *o = {d, k};
       }
-      ts.order.push_back({d, tri});
-    }
-    std::stable_sort(ts.order.begin(), ts.order.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+      std::sort(run_start(r), run_start(r + 1), farther);
+    });
+    for (int r = 1; r < runs; ++r) std::inplace_merge(ts.order.begin(), run_start(r), run_start(r + 1), farther);
     std::vector<uint32_t>& sorted = ts.sorted;
-    sorted.clear();
-    for (const auto& o : ts.order) sorted.push_back(o.second);
+    sorted.resize(list.size());
+    for (size_t i = 0; i < list.size(); ++i) sorted[i] = list[ts.order[i].second];
     RasterJob tj = job;
     tj.triangles = &sorted;
     tj.cull_back_faces = false;  // both walls of a glass solid transmit

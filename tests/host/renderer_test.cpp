@@ -119,6 +119,12 @@ TEST(Renderer, UnusedStagesAreSkippedAndReported) {
 TEST(Renderer, ThreadsDoNotChangeTheImage) {
   const Scene s = full_scene();
   EXPECT_EQ(render(s, 80, 60, threads(1), nullptr), render(s, 80, 60, threads(3), nullptr));
+  // Enough transparent triangles that the depth sort runs in three runs and merges them.
+  Scene fine = s;
+  for (Sphere& sp : fine.spheres) sp.triangles = 8000;
+  RenderStats st;
+  EXPECT_EQ(render(fine, 80, 60, threads(1), nullptr), render(fine, 80, 60, threads(3), &st));
+  EXPECT_GT(st.transparent_fragments, 0u);
 }
 
 TEST(Renderer, RenderIntoReusesTheFrameAndMatchesRender) {
