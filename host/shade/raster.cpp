@@ -189,7 +189,7 @@ enum : uint8_t {
   kNonFinite = 64,
 };
 
-uint8_t outcode(const glm::dvec4& p) {
+[[gnu::always_inline]] inline uint8_t outcode(const glm::dvec4& p) {
   uint8_t code = 0;
   if (p.x > p.w) code |= kRightOut;
   if (p.x < -p.w) code |= kLeftOut;
@@ -535,9 +535,11 @@ __attribute__((target("avx2"))) void transform_vertices_avx2(Context& c, size_t 
 }
 void transform_vertices_baseline(Context& c, size_t lo, size_t hi) { transform_vertices(c, lo, hi); }
 
-// Transforms every vertex (unless `transformed`: c's vertex arrays hold them already) and
-// sets up the job's triangles into `setups`, `threads` slices in order.
-void setup_all(Context& c, bool transformed, std::vector<std::vector<Setup>>& setups) {
+// Transforms every vertex (unless `transformed`: c's vertex arrays hold them already), sets
+// up the job's triangles into `setups`, `threads` slices in order, and bins each slice's
+// setups into tiles: bins[slice][tile] lists the slice's setups touching the tile, in order.
+void setup_all(Context& c, bool transformed, std::vector<std::vector<Setup>>& setups,
+               std::vector<std::vector<std::vector<uint32_t>>>& bins) {
   const Geometry& g = *c.job.geometry;
   const int threads = std::max(1, c.job.threads);
   c.clip.resize(g.positions.size());
@@ -554,11 +556,25 @@ void setup_all(Context& c, bool transformed, std::vector<std::vector<Setup>>& se
   const std::vector<uint32_t>& tris = *c.job.triangles;
   const int slices = static_cast<int>(std::min<size_t>(threads, std::max<size_t>(1, tris.size() / 2048 + 1)));
   setups.resize(slices);
+  bins.resize(slices);
+  const int tiles_x = (c.width + kTileSize - 1) / kTileSize;
+  const int tiles = tile_count(c.width, c.height);
   parallel_for(slices, threads, [&](int k) {
     const size_t lo = tris.size() * k / slices, hi = tris.size() * (k + 1) / slices;
-    setups[k].clear();
-    setups[k].reserve(hi - lo);
-    for (size_t i = lo; i < hi; ++i) setup_triangle(c, tris[i], setups[k]);
+    std::vector<Setup>& out = setups[k];
+    out.clear();
+    out.reserve(hi - lo);
+    bins[k].resize(tiles);
+    for (auto& bin : bins[k]) bin.clear();
+    for (size_t i = lo; i < hi; ++i) setup_triangle(c, tris[i], out);
+    // Binned by the thread that made the slice, with no wait for the other slices.
+    std::vector<std::vector<uint32_t>>& bin = bins[k];
+    for (uint32_t n = 0; n < out.size(); ++n) {
+      const Setup& s = out[n];
+      for (int ty = s.by0 / kTileSize; ty <= s.by1 / kTileSize; ++ty) {
+        for (int tx = s.bx0 / kTileSize; tx <= s.bx1 / kTileSize; ++tx) bin[ty * tiles_x + tx].push_back(n);
+      }
+    }
   });
 }
 
@@ -599,24 +615,12 @@ void for_each_tile_setup(const RasterJob& job, int width, int height, TileFn&& t
                                   width, height};
   const bool transformed = job.reuse_vertices && b.transformed == transform;
   b.transformed = {};  // invalid while the arrays change (and if setting up throws)
-  std::vector<std::vector<Setup>>& setups = b.setups;
-  setup_all(c, transformed, setups);
+  const std::vector<std::vector<Setup>>& setups = b.setups;
+  const std::vector<std::vector<std::vector<uint32_t>>>& bins = b.bins;
+  setup_all(c, transformed, b.setups, b.bins);
   b.transformed = transform;
   const int tiles_x = (width + kTileSize - 1) / kTileSize;
   const int tiles = tile_count(width, height);
-  // Bin: for every slice, the setups touching each tile, in order.
-  std::vector<std::vector<std::vector<uint32_t>>>& bins = b.bins;
-  bins.resize(setups.size());
-  parallel_for(static_cast<int>(setups.size()), job.threads, [&](int k) {
-    bins[k].resize(tiles);
-    for (auto& bin : bins[k]) bin.clear();
-    for (uint32_t i = 0; i < setups[k].size(); ++i) {
-      const Setup& s = setups[k][i];
-      for (int ty = s.by0 / kTileSize; ty <= s.by1 / kTileSize; ++ty) {
-        for (int tx = s.bx0 / kTileSize; tx <= s.bx1 / kTileSize; ++tx) bins[k][ty * tiles_x + tx].push_back(i);
-      }
-    }
-  });
   parallel_for(tiles, job.threads, [&](int t) {
     const int x0 = (t % tiles_x) * kTileSize, y0 = (t / tiles_x) * kTileSize;
     const int x1 = std::min(width, x0 + kTileSize) - 1, y1 = std::min(height, y0 + kTileSize) - 1;
