@@ -84,8 +84,11 @@ ShadeCounts shade_frame(const ShadeJob& job) {
     for (size_t i = i0; i < i1; ++i) {
       const uint32_t tri = vb.triangle[i];
       if (tri == kNoTriangle) {
-        // Background: no light reaches the eye (the frame may hold an older image).
-        std::fill_n(samples + i * channels, channels, 0.0f);
+        // Background: no light reaches the eye (the frame may hold an older image). Stores
+        // of a known count: std::fill_n of a run-time count calls memset per pixel.
+        float* const pixel = samples + i * channels;
+        if (channels == 3) pixel[0] = pixel[1] = pixel[2] = 0.0f;
+        else pixel[0] = 0.0f;
         continue;
       }
       ++count.shaded;
