@@ -20,14 +20,6 @@ using simd::V;
 #define PHOSPHOR_KERNEL_CLONES
 #endif
 
-// v / |v| per lane where |v|² is in (1e-300, 1e300), else the fallback (safe_unit() in lanes).
-PHOSPHOR_LANES_INLINE void unit_or(V v[3], const V fallback[3]) {
-  const V l2 = simd::dot(v, v);
-  const M ok = (l2 > 1e-300) & (l2 < 1e300);
-  const V inv = 1.0 / simd::vsqrt(l2);
-  for (int c = 0; c < 3; ++c) v[c] = simd::select(ok, v[c] * inv, fallback[c]);
-}
-
 // Every lane's surface point from its triangle and barycentrics: position, unit normal
 // (interpolated; the face's where the vertex normals cancel), both turned to face the eye,
 // the direction to the eye, k_d and w(θ)'s scale before textures. Lanes past b.count
@@ -60,15 +52,22 @@ PHOSPHOR_LANES_INLINE void surface_points(const Prepared& sc, uint32_t features,
     n[c] = (b0 * n0[c] + b.b1 * n1[c]) + b.b2 * n2[c];
     to_eye[c] = sc.eye[c] - p[c];
   }
-  simd::cross(e1, e2, face);  // unnormalised until shadows need it
-  V face_or_z[3] = {face[0], face[1], face[2]};
-  const V z_axis[3] = {simd::splat(0.0), simd::splat(0.0), simd::splat(1.0)};
-  unit_or(face_or_z, z_axis);
-  unit_or(n, face_or_z);
+  simd::cross(e1, e2, face);
+  // One normalisation of the face serves both the normal's fallback and, turned, the
+  // shadows' face normal (−f·s is −(f·s) exactly).
+  const V face2 = simd::dot(face, face);
+  const M face_ok = (face2 > 1e-300) & (face2 < 1e300);
+  const V face_inv = 1.0 / simd::vsqrt(face2);
+  V unit_face[3], face_or_z[3];
+  for (int c = 0; c < 3; ++c) {
+    unit_face[c] = face[c] * face_inv;
+    face_or_z[c] = simd::select(face_ok, unit_face[c], simd::splat(c == 2 ? 1.0 : 0.0));
+  }
+  simd::unit_or(n, face_or_z);
   // Seen from behind, a surface shows its other side.
   const M behind = simd::dot(face, to_eye) < 0.0;
   for (int c = 0; c < 3; ++c) {
-    face[c] = simd::select(behind, -face[c], face[c]);
+    unit_face[c] = simd::select(behind, -unit_face[c], unit_face[c]);
     n[c] = simd::select(behind, -n[c], n[c]);
   }
   b.px = p[0], b.py = p[1], b.pz = p[2];
@@ -76,14 +75,13 @@ PHOSPHOR_LANES_INLINE void surface_points(const Prepared& sc, uint32_t features,
   const PreparedMaterial& m = *b.material;
   if ((features & kSpecular) != 0) {
     // With a bump map, apply_textures() normalises it (its fallback is the bumped normal).
-    if ((features & kBump) == 0 || !m.bump) unit_or(to_eye, n);
+    if ((features & kBump) == 0 || !m.bump) simd::unit_or(to_eye, n);
     b.vx = to_eye[0], b.vy = to_eye[1], b.vz = to_eye[2];
   }
   for (int c = 0; c < ((features & kColour) ? 3 : 1); ++c) b.kd[c] = simd::splat(m.kd[c]);
   b.w_scale = simd::splat(1.0);
   if ((features & kShadows) != 0) {
-    unit_or(face, n);
-    for (int c = 0; c < 3; ++c) b.face[c] = face[c];
+    for (int c = 0; c < 3; ++c) b.face[c] = simd::select(face_ok, unit_face[c], n[c]);
   }
 }
 
@@ -122,7 +120,7 @@ PHOSPHOR_LANES_INLINE void apply_textures(uint32_t features, SurfaceBatch& b) {
     b.nx = n[0], b.ny = n[1], b.nz = n[2];
     if ((features & kSpecular) != 0) {
       V v[3] = {b.vx, b.vy, b.vz};  // the direction to the eye until now
-      unit_or(v, n);
+      simd::unit_or(v, n);
       b.vx = v[0], b.vy = v[1], b.vz = v[2];
     }
   }

@@ -76,10 +76,14 @@ struct SurfaceBatch {
   simd::V face[3];     // unit geometric normal, facing the eye (shadow kernels only)
 };
 
+// simd::unit_or() for one vector (the kernel's peers use it).
 inline glm::dvec3 safe_unit(const glm::dvec3& v, const glm::dvec3& fallback) {
-  const double l2 = glm::dot(v, v);
-  if (!(l2 > 1e-300) || !(l2 < 1e300)) return fallback;
-  return v * (1.0 / std::sqrt(l2));
+  simd::V lanes[3], fallbacks[3];
+  for (int c = 0; c < 3; ++c) {
+    for (int i = 0; i < simd::kLanes; ++i) lanes[c][i] = v[c], fallbacks[c][i] = fallback[c];  // not splat(): it turns −0 into +0
+  }
+  simd::unit_or(lanes, fallbacks);
+  return {lanes[0][0], lanes[1][0], lanes[2][0]};
 }
 
 inline uint32_t material_of(const Prepared& sc, uint32_t tri) {

@@ -79,6 +79,14 @@ PHOSPHOR_LANES_INLINE void cross(const V x[3], const V y[3], V out[3]) {
   out[2] = x[0] * y[1] - y[0] * x[1];
 }
 
+// v / |v| per lane where |v|² is in (1e-300, 1e300), else the fallback.
+PHOSPHOR_LANES_INLINE void unit_or(V v[3], const V fallback[3]) {
+  const V l2 = dot(v, v);
+  const M ok = (l2 > 1e-300) & (l2 < 1e300);
+  const V inv = 1.0 / vsqrt(l2);
+  for (int c = 0; c < 3; ++c) v[c] = select(ok, v[c] * inv, fallback[c]);
+}
+
 namespace detail {
 inline constexpr double kLn2Hi = 6.93147180369123816490e-01;  // ln 2 with 32 low zero bits: k·kLn2Hi is exact
 inline constexpr double kLn2Lo = 1.90821492927058770002e-10;

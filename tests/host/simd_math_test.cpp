@@ -135,6 +135,18 @@ TEST(SimdMath, DotAndCrossAreGlmsBitForBit) {
   for (int k = 0; k < 3; ++k) EXPECT_EQ(c[k][0], ref[k]);
 }
 
+TEST(SimdMath, UnitOrFallsBackOutsideTheSafeRange) {
+  V v[3] = {V{3.0, 0.0, 1e200, 1e-160}, V{4.0, 0.0, 0.0, 0.0}, V{0.0, 0.0, 0.0, 0.0}};
+  const V fallback[3] = {splat(0.0), splat(0.0), splat(1.0)};
+  unit_or(v, fallback);
+  EXPECT_DOUBLE_EQ(v[0][0], 0.6);
+  EXPECT_DOUBLE_EQ(v[1][0], 0.8);
+  for (int l = 1; l < kLanes; ++l) {  // zero, |v|² overflowing, |v|² below 1e-300
+    EXPECT_EQ(v[0][l], 0.0) << l;
+    EXPECT_EQ(v[2][l], 1.0) << l;
+  }
+}
+
 TEST(SimdMath, LogOneMinusMatchesLog1p) {
   double worst = 0;
   for (double x : {0.0, 1e-300, 1e-17, 1e-12, 3e-9, 1e-6, 0.01, 0.2, 0.29, 0.3, 0.5, 0.75, 0.999, 1 - 1e-12, 1 - 0x1p-53}) {
