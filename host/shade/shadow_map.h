@@ -106,13 +106,19 @@ PHOSPHOR_LANES_INLINE simd::V ShadowMap::visibility(const simd::V (&p)[3], const
     q_dist = ((q[0] - ortho_origin_.x) * ortho_axis_.x + (q[1] - ortho_origin_.y) * ortho_axis_.y) +
              (q[2] - ortho_origin_.z) * ortho_axis_.z;
   } else {
-    V d[3];
-    for (int c = 0; c < 3; ++c) d[c] = q[c] - light_.position[c];
-    for (int i = 0; i < kL; ++i) {
-      face[i] = cube_face(d[0][i], d[1][i], d[2][i]);
-      const double* axis = kCubeAxis[face[i]];
-      q_dist[i] = std::abs((d[0][i] * axis[0] + d[1][i] * axis[1]) + d[2][i] * axis[2]);
+    // cube_face() in lanes; the distance along a face's axis is that component's magnitude.
+    V d[3], a[3];
+    for (int c = 0; c < 3; ++c) {
+      d[c] = q[c] - light_.position[c];
+      a[c] = simd::vabs(d[c]);
     }
+    const M x_major = (a[0] >= a[1]) & (a[0] >= a[2]);
+    const M y_major = ~x_major & (a[1] >= a[2]);
+    q_dist = select(x_major, a[0], select(y_major, a[1], a[2]));
+    const V f = select(x_major, select(d[0] >= 0.0, splat(0.0), splat(1.0)),
+                       select(y_major, select(d[1] >= 0.0, splat(2.0), splat(3.0)),
+                              select(d[2] >= 0.0, splat(4.0), splat(5.0))));
+    for (int i = 0; i < kL; ++i) face[i] = static_cast<int>(f[i]);
   }
   bool one_face = true;
   for (int i = 1; i < kL; ++i) one_face = one_face && face[i] == face[0];
@@ -139,22 +145,20 @@ PHOSPHOR_LANES_INLINE simd::V ShadowMap::visibility(const simd::V (&p)[3], const
   const V tu = u - fu, tv = v - fv;
   // 2×2 percentage-closer filter: a texel lets the light through when nothing was drawn
   // there, or when the receiver is no farther than the stored occluder plus the bias.
+  // Texel addresses in lanes (integers in doubles, exact): lookups clamp to the map. Lanes
+  // outside `ok` read texel (0, 0) of their face; the result ignores them.
+  const double last = size_ - 1;
+  const V xa = simd::vmin(simd::vmax(fu, splat(0.0)), splat(last)), xb = simd::vmin(simd::vmax(fu + 1.0, splat(0.0)), splat(last));
+  const V ya = simd::vmin(simd::vmax(fv, splat(0.0)), splat(last)), yb = simd::vmin(simd::vmax(fv + 1.0, splat(0.0)), splat(last));
+  const V row_a = ya * size, row_b = yb * size;
+  const V at[4] = {row_a + xa, row_a + xb, row_b + xa, row_b + xb};
+  typedef int32_t Index __attribute__((vector_size(kL * 4)));  // texels < 8192² (kMaxShadowMapSize)
+  const float* keys[kL];
+  for (int i = 0; i < kL; ++i) keys[i] = faces_[face[i]].depth.depth.data();
   V key[4];
-  for (int i = 0; i < kL; ++i) {
-    if (!ok[i]) {
-      for (V& k : key) k[i] = 0.0;
-      continue;
-    }
-    const VisibilityBuffer& depth = faces_[face[i]].depth;
-    // Lookups clamp to the map, so clamping the corner first changes nothing and keeps
-    // the conversion to int in range.
-    const int x0 = static_cast<int>(std::clamp(fu[i], -1.0, size)), y0 = static_cast<int>(std::clamp(fv[i], -1.0, size));
-    const int xa = std::clamp(x0, 0, size_ - 1), xb = std::clamp(x0 + 1, 0, size_ - 1);
-    const int ya = std::clamp(y0, 0, size_ - 1), yb = std::clamp(y0 + 1, 0, size_ - 1);
-    key[0][i] = depth.depth[depth.index(xa, ya)];
-    key[1][i] = depth.depth[depth.index(xb, ya)];
-    key[2][i] = depth.depth[depth.index(xa, yb)];
-    key[3][i] = depth.depth[depth.index(xb, yb)];
+  for (int k = 0; k < 4; ++k) {
+    const Index index = __builtin_convertvector(at[k], Index);
+    for (int i = 0; i < kL; ++i) key[k][i] = keys[i][index[i]];
   }
   V lit[4];
   for (int k = 0; k < 4; ++k) {

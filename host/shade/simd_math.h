@@ -32,6 +32,7 @@ PHOSPHOR_LANES_INLINE V splat(double x) { return V{} + x; }
 PHOSPHOR_LANES_INLINE V select(M m, V a, V b) { return m ? a : b; }
 PHOSPHOR_LANES_INLINE V vmin(V a, V b) { return a < b ? a : b; }
 PHOSPHOR_LANES_INLINE V vmax(V a, V b) { return a > b ? a : b; }
+PHOSPHOR_LANES_INLINE V vabs(V a) { return (V)((M)a & (M{} + INT64_MAX)); }  // clears the sign bit
 // {0, 1, …, kLanes − 1}: lane masks by index without lane-by-lane stores.
 PHOSPHOR_LANES_INLINE V lane_index() {
   V r;
@@ -64,7 +65,7 @@ PHOSPHOR_LANES_INLINE V vsqrt(V a) {
 PHOSPHOR_LANES_INLINE V vfloor(V a) {
   constexpr double kTwo52 = 4503599627370496.0;
   const M sign = M{} + INT64_MIN;  // the sign bit (splat(−0.0) would give +0: 0 + −0 = +0)
-  const V magnitude = (V)((M)a & ~sign);
+  const V magnitude = vabs(a);
   const V rounded = (V)((M)((magnitude + kTwo52) - kTwo52) | ((M)a & sign));
   const V down = (V)((M)(rounded > a) & (M)splat(1.0));
   return select(magnitude < kTwo52, rounded - down, a);  // NaN fails the test and is passed through
