@@ -146,7 +146,6 @@ size_t blend_transparent(const BlendJob& job, size_t& fragments) {
   for (const PreparedMaterial& m : job.scene->materials) shifts = shifts || m.refraction_shift != 0.0;
   if (shifts) ts.behind = out;  // opaque image: what a shifted (refracted) path sees
   const int tiles = tile_count(out.width(), out.height());
-  const Geometry& g = *job.scene->geometry;
   const VisibilityBuffer& vb = *job.vb;
 
   ts.per_tile.resize(tiles);
@@ -202,22 +201,28 @@ size_t blend_transparent(const BlendJob& job, size_t& fragments) {
   std::vector<size_t> replaced(tiles, 0);
   const int channels = out.channels();
   float* const dst = out.samples().data();
+  const float* const behind = ts.behind.samples().data();
   parallel_for(tiles, threads, [&](int t) {
     const std::vector<TransparentFragment>& list = ts.per_tile[t];
+    size_t tile_replaced = 0;
     for (size_t k = 0; k < list.size(); ++k) {
       const TransparentFragment& f = list[k];
       const size_t j = ts.tile_start[t] + k;
-      const PreparedMaterial& m = job.scene->materials[g.objects[g.triangle_object[f.triangle]].material];
-      const float* src = ts.source[j] == kOwnPixel ? dst + static_cast<size_t>(f.pixel) * channels
-                                                    : ts.behind.samples().data() + static_cast<size_t>(ts.source[j]) * channels;
-      for (int c = 0; c < channels; ++c) {
-        double it;
-        if constexpr ((F & kColour) != 0) it = channels == 3 ? ts.colour[j][c] : luminance(ts.colour[j]);
-        else it = ts.colour[j].r;
-        const double b = src[c];
-        dst[static_cast<size_t>(f.pixel) * channels + c] = store(m.r * it + (1.0 - m.r) * b, replaced[t]);
+      const double r = job.scene->materials[material_of(*job.scene, f.triangle)].r;
+      float* const pixel = dst + static_cast<size_t>(f.pixel) * channels;
+      const float* const src = ts.source[j] == kOwnPixel ? pixel : behind + static_cast<size_t>(ts.source[j]) * channels;
+      const Rgb& it = ts.colour[j];
+      if (channels == 3) {
+        for (int c = 0; c < 3; ++c) {
+          const double ic = (F & kColour) != 0 ? it[c] : it.r;
+          pixel[c] = store(r * ic + (1.0 - r) * src[c], tile_replaced);
+        }
+      } else {
+        const double ic = (F & kColour) != 0 ? luminance(it) : it.r;
+        pixel[0] = store(r * ic + (1.0 - r) * src[0], tile_replaced);
       }
     }
+    replaced[t] = tile_replaced;
   });
   fragments += n;
   size_t total = 0;
