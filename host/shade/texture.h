@@ -145,18 +145,26 @@ PHOSPHOR_LANES_INLINE void bump_normal(simd::V n[3], const simd::V pu[3], const 
 namespace texture_detail {
 // Bilinear lookup between the texels axis_texels() chose along x and y.
 PHOSPHOR_LANES_INLINE void lookup(const Texture& t, const Axis& x, const Axis& y, int first, int count, simd::V* out) {
+  typedef float F __attribute__((vector_size(simd::kLanes * sizeof(float))));  // texels as stored, widened at once
   const size_t ch = static_cast<size_t>(t.channels);
   const float* texels = t.texels.data();
+  const float* row0[simd::kLanes];
+  const float* row1[simd::kLanes];
+  for (int i = 0; i < simd::kLanes; ++i) {
+    row0[i] = texels + static_cast<size_t>(y.lo[i]) * t.width * ch + first;
+    row1[i] = texels + static_cast<size_t>(y.hi[i]) * t.width * ch + first;
+  }
   for (int k = 0; k < count; ++k) {
-    simd::V a, b, c, d;  // (x0, y0), (x1, y0), (x0, y1), (x1, y1)
+    F fa, fb, fc, fd;  // (x0, y0), (x1, y0), (x0, y1), (x1, y1)
     for (int i = 0; i < simd::kLanes; ++i) {
-      const size_t row0 = static_cast<size_t>(y.lo[i]) * t.width, row1 = static_cast<size_t>(y.hi[i]) * t.width;
-      const size_t c0 = static_cast<size_t>(first + k);
-      a[i] = texels[(row0 + x.lo[i]) * ch + c0];
-      b[i] = texels[(row0 + x.hi[i]) * ch + c0];
-      c[i] = texels[(row1 + x.lo[i]) * ch + c0];
-      d[i] = texels[(row1 + x.hi[i]) * ch + c0];
+      const size_t x0 = static_cast<size_t>(x.lo[i]) * ch + k, x1 = static_cast<size_t>(x.hi[i]) * ch + k;
+      fa[i] = row0[i][x0];
+      fb[i] = row0[i][x1];
+      fc[i] = row1[i][x0];
+      fd[i] = row1[i][x1];
     }
+    const simd::V a = __builtin_convertvector(fa, simd::V), b = __builtin_convertvector(fb, simd::V);
+    const simd::V c = __builtin_convertvector(fc, simd::V), d = __builtin_convertvector(fd, simd::V);
     const simd::V top = a + x.weight * (b - a), bottom = c + x.weight * (d - c);
     out[k] = top + y.weight * (bottom - top);
   }
