@@ -173,7 +173,7 @@ PHOSPHOR_LANES_INLINE V log_one_minus(V x) {
 PHOSPHOR_LANES_INLINE V acos(V c) {
   using namespace detail;
   const V x = vmin(vmax(c, splat(-1.0)), splat(1.0));
-  const V ax = select(x < 0.0, -x, x);
+  const V ax = vabs(x);
   const M high = ax > 0.5;
   const V t = select(high, vsqrt((1.0 - ax) * 0.5), ax);
   // asin t = t + t·z·P(z)/Q(z), z = t² ≤ ¼ (the rational form of fdlibm's e_asin.c).
@@ -198,7 +198,7 @@ PHOSPHOR_LANES_INLINE V acos_degrees(V c) {
 // atan t = π/4 + atan((t − 1)/(t + 1)), then fdlibm's s_atan.c polynomial.
 PHOSPHOR_LANES_INLINE V atan2(V y, V x) {
   using namespace detail;
-  const V ay = select(y < 0.0, -y, y), ax = select(x < 0.0, -x, x);
+  const V ay = vabs(y), ax = vabs(x);
   const M swap = ay > ax;
   const V num = select(swap, ax, ay), den = select(swap, ay, ax);
   // 0/0 and ∞/∞ are the only ratios that are not already right: 0 and 1.
